@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(rheologyTests
+  rheology/NessSunLawTest.cpp
+  rheology/StressRatioTest.cpp
+  rheology/ClassicLawsTest.cpp
+  rheology/FlowCurveTest.cpp)
+target_link_libraries(rheologyTests PRIVATE rheology GTest::gtest_main)
+gtest_discover_tests(rheologyTests DISCOVERY_TIMEOUT 60)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/demShear/CMakeLists.txt AND TARGET demShearCore)
+  add_subdirectory(demShear)
+endif()
+
+# OpenFOAM checks (need ./Allwmake to have built the library; they source
+# etc/bashrc themselves)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/suspensionViscosityModels/CMakeLists.txt)
+  add_subdirectory(suspensionViscosityModels)
+endif()
