@@ -1,0 +1,209 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | suspensionViscosityModels: viscosity models for
+   \\    /   O peration     | dense non-Brownian suspensions
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    GPL-3.0-or-later, as OpenFOAM.
+
+\*---------------------------------------------------------------------------*/
+
+#include "NessSun.H"
+#include "addToRunTimeSelectionTable.H"
+#include "surfaceFields.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace viscosityModels
+{
+    defineTypeNameAndDebug(NessSun, 0);
+
+    addToRunTimeSelectionTable
+    (
+        viscosityModel,
+        NessSun,
+        dictionary
+    );
+}
+}
+
+namespace
+{
+    // Smallest gammaDotHat the law is evaluated at: keeps every term away
+    // from denormals when the strain rate is exactly zero. At this rate every
+    // regime is deep in its gammaDotHat -> 0 limit.
+    const Foam::scalar gammaDotHatFloor = 1e-30;
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::viscosityModels::NessSun::readModelCoeffs()
+{
+    suspension::NessSunCoefficients c;
+    suspension::SuspensionMaterial m;
+
+    m.d = readCoeff("d", dimLength, 0, GREAT, true, false);
+    m.rho = readCoeff("rho", dimDensity, 0, GREAT, true, false);
+    m.kn = readCoeff("kn", dimMass/sqr(dimTime), 0, GREAT, true, false);
+    m.etaF = m.rho*nuFluid_;
+
+    c.phiC = readCoeff("phiC", dimless, 0, 1, true, true, c.phiC);
+
+    // Prefactors are non-negative; exponents any real number
+    c.alphaHardC = readCoeff("alphaHardC", dimless, 0, GREAT, false, false, c.alphaHardC);
+    c.alphaQS = readCoeff("alphaQS", dimless, 0, GREAT, false, false, c.alphaQS);
+    c.alphaSoftC = readCoeff("alphaSoftC", dimless, 0, GREAT, false, false, c.alphaSoftC);
+    c.alphaHardF = readCoeff("alphaHardF", dimless, 0, GREAT, false, false, c.alphaHardF);
+    c.alphaSoftF = readCoeff("alphaSoftF", dimless, 0, GREAT, false, false, c.alphaSoftF);
+    c.betaHardC = readCoeff("betaHardC", dimless, -GREAT, GREAT, false, false, c.betaHardC);
+    c.betaQS = readCoeff("betaQS", dimless, -GREAT, GREAT, false, false, c.betaQS);
+    c.betaSoftC = readCoeff("betaSoftC", dimless, -GREAT, GREAT, false, false, c.betaSoftC);
+    c.betaHardF = readCoeff("betaHardF", dimless, -GREAT, GREAT, false, false, c.betaHardF);
+    c.betaSoftF = readCoeff("betaSoftF", dimless, -GREAT, GREAT, false, false, c.betaSoftF);
+
+    suspension::StressRatioParams& sr = c.stressRatio;
+    const word lawName
+    (
+        coeffs_.getOrDefault<word>("stressRatioLaw", "NessSun")
+    );
+    if (!suspension::parseStressRatioLaw(lawName, sr.law))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Unknown stressRatioLaw " << lawName << " in "
+            << coeffs_.name() << nl
+            << "    Allowed: NessSun (eq. 9, default), Trulsson" << nl
+            << exit(FatalIOError);
+    }
+    sr.alphaK = readCoeff("alphaK", dimless, 0, GREAT, false, false, sr.alphaK);
+    sr.mu0 = readCoeff("mu0", dimless, 0, GREAT, false, false, sr.mu0);
+    sr.mu1 = readCoeff("mu1", dimless, 0, GREAT, false, false, sr.mu1);
+    sr.mu2 = readCoeff("mu2", dimless, 0, GREAT, false, false, sr.mu2);
+    sr.muT1 = readCoeff("muT1", dimless, 0, GREAT, false, false, sr.muT1);
+    sr.muT2 = readCoeff("muT2", dimless, sr.muT1, GREAT, false, false, sr.muT2);
+    sr.KT0 = readCoeff("KT0", dimless, 0, GREAT, true, false, sr.KT0);
+
+    law_.set(c, m);
+
+    Info<< type() << ": d " << m.d << " m, rho " << m.rho << " kg/m3, kn "
+        << m.kn << " N/m, etaF " << m.etaF << " Pa s; etaHat "
+        << law_.etaHat() << ", time scale " << law_.timeScale()
+        << " s, phiC " << c.phiC << ", stress ratio law "
+        << suspension::name(sr.law) << endl;
+
+    if (writeFields_ && !particlePressure_.valid())
+    {
+        particlePressure_ = newOutputField("particlePressure", dimPressure);
+        stressRatio_ = newOutputField("stressRatio", dimless);
+        viscousNumber_ = newOutputField("viscousNumber", dimless);
+        inertialNumber_ = newOutputField("inertialNumber", dimless);
+        Stokes_ = newOutputField("Stokes", dimless);
+        regime_ = newOutputField("regime", dimless);
+    }
+}
+
+
+void Foam::viscosityModels::NessSun::calcNu()
+{
+    const volScalarField& alpha = solidFraction();
+    checkSolidFraction(alpha, 1, "solid fractions are below 1");
+
+    const suspension::NessSunCoefficients& c = law_.coefficients();
+    const scalar t0 = law_.timeScale();
+    const scalar etaHat = law_.etaHat();
+    const scalar stressScale = law_.stressScale();
+    const scalar rho = law_.material().rho;
+
+    updateNu
+    (
+        [&](const scalar a, const scalar gd, const label)
+        {
+            const scalar gHat = max(gd*t0, gammaDotHatFloor);
+            const scalar sigmaHat =
+                suspension::evaluateNessSun(c, a, gHat, etaHat).sigmaHat;
+            return sigmaHat*stressScale*t0/(rho*gHat);
+        }
+    );
+
+    // The extra fields are only needed when they are written
+    if (writeFields_ && particlePressure_.valid() && U_.time().writeTime())
+    {
+        const tmp<volScalarField> tsr(strainRate());
+        const volScalarField& sr = tsr();
+
+        auto fill = [&](const scalar a, const scalar gd, const label i,
+                        scalarField& P, scalarField& mu, scalarField& IV,
+                        scalarField& II, scalarField& St, scalarField& reg)
+        {
+            const scalar gHat = max(effectiveShearRate(gd)*t0, gammaDotHatFloor);
+            const suspension::NessSunState s =
+                suspension::evaluateNessSun(c, a, gHat, etaHat);
+            P[i] = s.PHat*stressScale;
+            mu[i] = s.mu;
+            IV[i] = s.IV;
+            II[i] = s.II;
+            St[i] = s.St;
+            reg[i] = static_cast<int>(s.regime);
+        };
+
+        volScalarField& P = particlePressure_.ref();
+        volScalarField& mu = stressRatio_.ref();
+        volScalarField& IV = viscousNumber_.ref();
+        volScalarField& II = inertialNumber_.ref();
+        volScalarField& St = Stokes_.ref();
+        volScalarField& reg = regime_.ref();
+
+        forAll(alpha, celli)
+        {
+            fill
+            (
+                alpha[celli], sr[celli], celli,
+                P.primitiveFieldRef(), mu.primitiveFieldRef(),
+                IV.primitiveFieldRef(), II.primitiveFieldRef(),
+                St.primitiveFieldRef(), reg.primitiveFieldRef()
+            );
+        }
+        forAll(alpha.boundaryField(), patchi)
+        {
+            const fvPatchScalarField& ap = alpha.boundaryField()[patchi];
+            const fvPatchScalarField& srp = sr.boundaryField()[patchi];
+            forAll(ap, facei)
+            {
+                fill
+                (
+                    ap[facei], srp[facei], facei,
+                    P.boundaryFieldRef()[patchi],
+                    mu.boundaryFieldRef()[patchi],
+                    IV.boundaryFieldRef()[patchi],
+                    II.boundaryFieldRef()[patchi],
+                    St.boundaryFieldRef()[patchi],
+                    reg.boundaryFieldRef()[patchi]
+                );
+            }
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::viscosityModels::NessSun::NessSun
+(
+    const word& name,
+    const dictionary& viscosityProperties,
+    const volVectorField& U,
+    const surfaceScalarField& phi
+)
+:
+    suspensionViscosityModel(name, viscosityProperties, U, phi)
+{
+    read(viscosityProperties);
+    calcNu();
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,168 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | suspensionViscosityModels: viscosity models for
+   \\    /   O peration     | dense non-Brownian suspensions
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    GPL-3.0-or-later, as OpenFOAM.
+
+Class
+    Foam::viscosityModels::NessSun
+
+Description
+    Viscosity of a dense non-Brownian, density-matched suspension from the
+    constitutive law of Ness & Sun (Section V, eqs. 6-9, Table I), across the
+    viscous, inertial, quasistatic, intermediate and soft-viscous regimes:
+
+    \verbatim
+        nu = sigma_xy(phi, gammaDot)/(rho gammaDot)
+        sigma_xy = mu(K) P,   K = I_V + alphaK I_I^2
+        P d/kn = blend of PHard (phi < phiC), PQS (phi >= phiC) and PSoft
+    \endverbatim
+
+    with gammaDot = sqrt(2)|symm(grad U)|, regularised as described in
+    suspensionViscosityModel. The law itself is the plain C++ of
+    src/rheology/NessSunLaw.hpp (the one copy every part of the project uses).
+
+    Above phiC the law has a yield stress mu0 PQS kn/d, so nu -> infinity as
+    gammaDot -> 0: set nuMax (and/or shearRateMin) for flows with plugs.
+
+Usage
+    In constant/transportProperties:
+    \verbatim
+    transportModel  NessSun;
+
+    NessSunCoeffs
+    {
+        d           1e-4;       // particle diameter [m]
+        rho         1000;       // particle = fluid density [kg/m3]
+        kn          1e3;        // contact stiffness [kg/s2 = N/m]
+        nuFluid     1e-5;       // fluid kinematic viscosity [m2/s]
+        // optional, defaults from Table I:
+        phiC        0.585;
+        // #include "nessSunCoeffs"  (a file written by demShear fit)
+    }
+    \endverbatim
+
+    \table
+        Property     | Description                              | Required | Default
+        d            | particle diameter [m]                    | yes      |
+        rho          | density of particles and fluid [kg/m3]   | yes      |
+        kn           | normal contact stiffness [kg/s2]         | yes      |
+        nuFluid      | fluid kinematic viscosity [m2/s]         | yes      |
+        phiC         | critical solid fraction, in (0, 1)       | no       | 0.585
+        alphaHardC   | hard contact prefactor                   | no       | 0.021
+        alphaQS      | quasistatic prefactor                    | no       | 0.25
+        alphaSoftC   | soft contact prefactor                   | no       | 0.099
+        alphaHardF   | hard fluid prefactor                     | no       | 0.02
+        alphaSoftF   | soft fluid prefactor                     | no       | 0.55
+        betaHardC    | exponent of abs(phi - phiC)              | no       | -2
+        betaQS       | exponent of abs(phi - phiC)              | no       | 2/3
+        betaSoftC    | exponent of abs(phi - phiC)              | no       | 0
+        betaHardF    | exponent of abs(phi - phiC)              | no       | -2
+        betaSoftF    | exponent of abs(phi - phiC)              | no       | 0
+        stressRatioLaw | NessSun (eq. 9) or Trulsson            | no       | NessSun
+        alphaK       | weight of I_I^2 in K                     | no       | 0.3
+        mu0, mu1, mu2 | coefficients of eq. 9                   | no       | 0.38 1.2 0.5
+        muT1, muT2, KT0 | coefficients of the Trulsson law      | no       | 0.38 1.0 0.3
+        writeFields  | write particlePressure [Pa], stressRatio, viscousNumber, inertialNumber, Stokes, regime | no | false
+    \endtable
+    and the common keywords of suspensionViscosityModel (phiField,
+    shearRateMin, nuMax, nuRelax).
+
+    The regime field numbers: 0 viscous, 1 inertial, 2 quasistatic,
+    3 intermediate, 4 soft viscous.
+
+SourceFiles
+    NessSun.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef NessSun_H
+#define NessSun_H
+
+#include "suspensionViscosityModel.H"
+#include "NessSunLaw.hpp"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace viscosityModels
+{
+
+/*---------------------------------------------------------------------------*\
+                           Class NessSun Declaration
+\*---------------------------------------------------------------------------*/
+
+class NessSun
+:
+    public suspensionViscosityModel
+{
+    // Private Data
+
+        //- The law, for this material
+        suspension::NessSunLaw law_;
+
+        //- Extra output fields (when writeFields)
+        tmp<volScalarField> particlePressure_;
+        tmp<volScalarField> stressRatio_;
+        tmp<volScalarField> viscousNumber_;
+        tmp<volScalarField> inertialNumber_;
+        tmp<volScalarField> Stokes_;
+        tmp<volScalarField> regime_;
+
+
+    // Private Member Functions
+
+        //- Read d, rho, kn and the law's coefficients
+        virtual void readModelCoeffs();
+
+        //- Compute nu (and the extra fields)
+        virtual void calcNu();
+
+
+public:
+
+    //- Runtime type information
+    TypeName("NessSun");
+
+
+    // Constructors
+
+        //- Construct from components
+        NessSun
+        (
+            const word& name,
+            const dictionary& viscosityProperties,
+            const volVectorField& U,
+            const surfaceScalarField& phi
+        );
+
+
+    //- Destructor
+    virtual ~NessSun() = default;
+
+
+    // Member Functions
+
+        //- The law in use
+        const suspension::NessSunLaw& law() const
+        {
+            return law_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace viscosityModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,272 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | suspensionViscosityModels: viscosity models for
+   \\    /   O peration     | dense non-Brownian suspensions
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    GPL-3.0-or-later, as OpenFOAM.
+
+\*---------------------------------------------------------------------------*/
+
+#include "suspensionViscosityModel.H"
+#include "surfaceFields.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace viscosityModels
+{
+    defineTypeNameAndDebug(suspensionViscosityModel, 0);
+}
+}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::viscosityModels::suspensionViscosityModel::readCoeff
+(
+    const word& key,
+    const dimensionSet& dims,
+    const scalar lo,
+    const scalar hi,
+    const bool loOpen,
+    const bool hiOpen,
+    const scalar* deflt
+) const
+{
+    const entry* ePtr = coeffs_.findEntry(key, keyType::LITERAL);
+
+    if (!ePtr)
+    {
+        if (deflt)
+        {
+            return *deflt;
+        }
+        FatalIOErrorInFunction(coeffs_)
+            << "Missing required entry '" << key << "' in dictionary "
+            << coeffs_.name() << nl
+            << "    Give it in SI units " << dims
+            << ", e.g.  " << key << " <value>;" << nl
+            << exit(FatalIOError);
+    }
+
+    // Accepts "key value;" and "key [dims] value;" (dimensions are checked)
+    const dimensionedScalar ds(key, dims, coeffs_);
+    const scalar v = ds.value();
+
+    const bool below = loOpen ? !(v > lo) : !(v >= lo);
+    const bool above = hiOpen ? !(v < hi) : !(v <= hi);
+
+    if (below || above)
+    {
+        ITstream& is = ePtr->stream();
+        FatalIOErrorInFunction(is)
+            << "Entry '" << key << "' = " << v << " in dictionary "
+            << coeffs_.name() << " is out of range." << nl
+            << "    Allowed: " << key << " in "
+            << (loOpen ? "(" : "[") << lo << ", ";
+        if (hi < GREAT)
+        {
+            FatalIOError << hi;
+        }
+        else
+        {
+            FatalIOError << "inf";
+        }
+        FatalIOError
+            << (hiOpen ? ")" : "]") << " " << dims << nl
+            << exit(FatalIOError);
+    }
+
+    return v;
+}
+
+
+const Foam::volScalarField&
+Foam::viscosityModels::suspensionViscosityModel::solidFraction() const
+{
+    const fvMesh& mesh = U_.mesh();
+
+    if (!mesh.foundObject<volScalarField>(phiFieldName_))
+    {
+        IOobject io
+        (
+            phiFieldName_,
+            mesh.time().timeName(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::AUTO_WRITE
+        );
+
+        if (!io.typeHeaderOk<volScalarField>(true))
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << "The solid fraction field '" << phiFieldName_
+                << "' (keyword phiField in " << coeffs_.name()
+                << ") is not registered by the solver or a function object"
+                << " and there is no file " << io.objectPath() << nl
+                << "    Provide " << io.objectPath()
+                << " (e.g. with setFields) or set phiField to an existing"
+                << " volScalarField." << nl
+                << exit(FatalIOError);
+        }
+
+        Info<< type() << ": reading solid fraction field " << phiFieldName_
+            << " from " << mesh.time().timeName() << endl;
+
+        volScalarField* alphaPtr = new volScalarField(io, mesh);
+        alphaPtr->store();
+    }
+
+    return mesh.lookupObject<volScalarField>(phiFieldName_);
+}
+
+
+void Foam::viscosityModels::suspensionViscosityModel::checkSolidFraction
+(
+    const volScalarField& alpha,
+    const scalar phiUpper,
+    const word& what
+) const
+{
+    auto fail = [&](const word& where, label i, scalar v)
+    {
+        FatalErrorInFunction
+            << "Solid fraction " << alpha.name() << " = " << v
+            << " at " << where << " " << i << " is outside [0, "
+            << phiUpper << ")" << nl
+            << "    " << type() << " needs 0 <= " << alpha.name() << " < "
+            << phiUpper << " (" << what << ")." << nl
+            << exit(FatalError);
+    };
+
+    forAll(alpha, celli)
+    {
+        const scalar v = alpha[celli];
+        if (!(v >= 0 && v < phiUpper))
+        {
+            fail("cell", celli, v);
+        }
+    }
+    forAll(alpha.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& ap = alpha.boundaryField()[patchi];
+        forAll(ap, facei)
+        {
+            const scalar v = ap[facei];
+            if (!(v >= 0 && v < phiUpper))
+            {
+                fail("face of patch " + ap.patch().name(), facei, v);
+            }
+        }
+    }
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::viscosityModels::suspensionViscosityModel::newOutputField
+(
+    const word& name,
+    const dimensionSet& dims
+) const
+{
+    return tmp<volScalarField>
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                name,
+                U_.time().timeName(),
+                U_.db(),
+                IOobject::NO_READ,
+                IOobject::AUTO_WRITE
+            ),
+            U_.mesh(),
+            dimensionedScalar(dims, Zero)
+        )
+    );
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::viscosityModels::suspensionViscosityModel::suspensionViscosityModel
+(
+    const word& name,
+    const dictionary& viscosityProperties,
+    const volVectorField& U,
+    const surfaceScalarField& phi
+)
+:
+    viscosityModel(name, viscosityProperties, U, phi),
+    coeffs_(),
+    phiFieldName_("alpha.particles"),
+    nuFluid_(0),
+    shearRateMin_(0),
+    nuMax_(GREAT),
+    nuRelax_(1),
+    writeFields_(false),
+    firstUpdate_(true),
+    nu_
+    (
+        IOobject
+        (
+            name,
+            U_.time().timeName(),
+            U_.db(),
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        U_.mesh(),
+        dimensionedScalar(dimViscosity, Zero)
+    )
+{}
+
+
+// * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * * //
+
+bool Foam::viscosityModels::suspensionViscosityModel::read
+(
+    const dictionary& viscosityProperties
+)
+{
+    viscosityModel::read(viscosityProperties);
+
+    const word coeffsName(type() + "Coeffs");
+    if (!viscosityProperties.found(coeffsName))
+    {
+        FatalIOErrorInFunction(viscosityProperties)
+            << "Missing sub-dictionary " << coeffsName << " in "
+            << viscosityProperties.name() << " for transportModel "
+            << type() << exit(FatalIOError);
+    }
+    coeffs_ = viscosityProperties.subDict(coeffsName);
+
+    phiFieldName_ = coeffs_.getOrDefault<word>("phiField", "alpha.particles");
+    if (phiFieldName_ == "phi")
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "phiField cannot be 'phi': that is the solvers' face flux."
+            << " Name the solid fraction e.g. alpha.particles"
+            << exit(FatalIOError);
+    }
+
+    nuFluid_ = readCoeff("nuFluid", dimViscosity, 0, GREAT, true, false);
+    shearRateMin_ =
+        readCoeff("shearRateMin", dimless/dimTime, 0, GREAT, false, false, 0.0);
+    nuMax_ =
+        readCoeff("nuMax", dimViscosity, 0, GREAT, true, false, 1e6*nuFluid_);
+    nuRelax_ = readCoeff("nuRelax", dimless, 0, 1, true, false, 1.0);
+    writeFields_ = coeffs_.getOrDefault<Switch>("writeFields", false);
+
+    readModelCoeffs();
+
+    return true;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,238 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | suspensionViscosityModels: viscosity models for
+   \\    /   O peration     | dense non-Brownian suspensions
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    GPL-3.0-or-later, as OpenFOAM.
+
+Class
+    Foam::viscosityModels::suspensionViscosityModel
+
+Description
+    Abstract base of the suspension viscosity models: what they share.
+
+    - The solid volume fraction field (keyword \c phiField, default
+      \c alpha.particles; the face flux of the solvers is called \c phi, so the
+      solid fraction cannot be). It is looked up in the mesh's registry; if no
+      solver or function object registered it, it is read from the time
+      directory and registered, so that e.g. a \c scalarTransport function
+      object can transport it.
+    - Range checks of the solid fraction at every update: values must lie in
+      [0, 1) (and below the model's maximum packing where it has one).
+    - Regularisation of the strain rate and a cap on the viscosity:
+          gammaDotEff = sqrt(gammaDot^2 + shearRateMin^2),
+          nu = min(nuLaw(phi, gammaDotEff), nuMax),
+      and an optional under-relaxation of successive viscosity updates, done
+      in log space so that it stays positive across orders of magnitude:
+          nu = nuOld^(1 - nuRelax) nuNew^nuRelax.
+    - The strain rate is OpenFOAM's own: gammaDot = sqrt(2) |symm(grad U)|.
+
+Usage
+    Common keywords of every \c <Model>Coeffs dictionary:
+    \table
+        Property     | Description                                | Required | Default
+        nuFluid      | kinematic viscosity of the fluid [m2/s]    | yes      |
+        phiField     | name of the solid fraction field           | no       | alpha.particles
+        shearRateMin | strain-rate regularisation [1/s]           | no       | 0
+        nuMax        | cap on the viscosity [m2/s]                | no       | 1e6 nuFluid
+        nuRelax      | under-relaxation of nu updates, (0, 1]     | no       | 1
+        writeFields  | write the model's extra fields             | no       | false
+    \endtable
+
+SourceFiles
+    suspensionViscosityModel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef suspensionViscosityModel_H
+#define suspensionViscosityModel_H
+
+#include "viscosityModel.H"
+#include "dimensionedScalar.H"
+#include "volFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace viscosityModels
+{
+
+/*---------------------------------------------------------------------------*\
+                  Class suspensionViscosityModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class suspensionViscosityModel
+:
+    public viscosityModel
+{
+protected:
+
+    // Protected Data
+
+        //- The <Model>Coeffs dictionary
+        dictionary coeffs_;
+
+        //- Name of the solid volume fraction field
+        word phiFieldName_;
+
+        //- Kinematic viscosity of the suspending fluid [m2/s]
+        scalar nuFluid_;
+
+        //- Strain-rate regularisation [1/s]
+        scalar shearRateMin_;
+
+        //- Cap on the viscosity [m2/s]
+        scalar nuMax_;
+
+        //- Under-relaxation factor of the viscosity update
+        scalar nuRelax_;
+
+        //- Write the model's extra fields
+        bool writeFields_;
+
+        //- True until the first update (no relaxation then)
+        bool firstUpdate_;
+
+        //- The viscosity field
+        volScalarField nu_;
+
+
+    // Protected Member Functions
+
+        //- Read a scalar entry of coeffs_ that must lie in [lo, hi] (or the
+        //- open interval where loOpen/hiOpen); a missing required entry, a
+        //- value out of range or a wrong dimension is a FatalIOError that
+        //- names the file, line and keyword and says what is allowed.
+        scalar readCoeff
+        (
+            const word& key,
+            const dimensionSet& dims,
+            const scalar lo,
+            const scalar hi,
+            const bool loOpen,
+            const bool hiOpen,
+            const scalar* deflt = nullptr
+        ) const;
+
+        //- Same, with a default value
+        scalar readCoeff
+        (
+            const word& key,
+            const dimensionSet& dims,
+            const scalar lo,
+            const scalar hi,
+            const bool loOpen,
+            const bool hiOpen,
+            const scalar deflt
+        ) const
+        {
+            return readCoeff(key, dims, lo, hi, loOpen, hiOpen, &deflt);
+        }
+
+        //- The solid fraction field: looked up, or read and registered
+        const volScalarField& solidFraction() const;
+
+        //- Stop with a FatalError naming the field, cell and value unless
+        //- every value lies in [0, phiUpper) (phiUpper is 1 or the model's
+        //- maximum packing; what names the limit in the message)
+        void checkSolidFraction
+        (
+            const volScalarField& alpha,
+            const scalar phiUpper,
+            const word& what
+        ) const;
+
+        //- Regularised strain rate from the raw one
+        inline scalar effectiveShearRate(const scalar sr) const
+        {
+            return Foam::sqrt(sr*sr + shearRateMin_*shearRateMin_);
+        }
+
+        //- Set nu cell by cell and face by face from nuLaw(phi, gammaDotEff),
+        //- where nuLaw is any callable (no virtual call per cell); applies
+        //- the cap and the relaxation. The callable also gets the cell index
+        //- (-1 on boundary faces) for models that store extra fields.
+        template<class NuLaw>
+        void updateNu(const NuLaw& nuLaw);
+
+        //- Read the model's own coefficients (called by read())
+        virtual void readModelCoeffs() = 0;
+
+        //- Compute nu (called by correct())
+        virtual void calcNu() = 0;
+
+        //- Create a registered field for writeFields
+        tmp<volScalarField> newOutputField
+        (
+            const word& name,
+            const dimensionSet& dims
+        ) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("suspensionViscosityModel");
+
+
+    // Constructors
+
+        //- Construct from components
+        suspensionViscosityModel
+        (
+            const word& name,
+            const dictionary& viscosityProperties,
+            const volVectorField& U,
+            const surfaceScalarField& phi
+        );
+
+
+    //- Destructor
+    virtual ~suspensionViscosityModel() = default;
+
+
+    // Member Functions
+
+        //- Return the laminar viscosity
+        virtual tmp<volScalarField> nu() const
+        {
+            return nu_;
+        }
+
+        //- Return the laminar viscosity for patch
+        virtual tmp<scalarField> nu(const label patchi) const
+        {
+            return nu_.boundaryField()[patchi];
+        }
+
+        //- Correct the laminar viscosity
+        virtual void correct()
+        {
+            calcNu();
+        }
+
+        //- Read transportProperties dictionary (also at run time)
+        virtual bool read(const dictionary& viscosityProperties);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace viscosityModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "suspensionViscosityModelTemplates.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
