@@ -65,9 +65,9 @@ struct BoyerGuazzelliPouliquenLaw
     {
         p = decltype(p)();  // keys left out on a re-read go back to defaults
         p.phiMax = get("phiMax", 0, 1, true, true, p.phiMax);
-        p.mu1 = get("mu1", 0, GREAT, false, false, p.mu1);
-        p.mu2 = get("mu2", p.mu1, GREAT, false, false, p.mu2);
-        p.J0 = get("J0", 0, GREAT, true, false, p.J0);
+        p.mu1 = get("mu1", 0, VGREAT, false, false, p.mu1);
+        p.mu2 = get("mu2", p.mu1, VGREAT, false, false, p.mu2);
+        p.J0 = get("J0", 0, VGREAT, true, false, p.J0);
     }
 
     scalar phiMax() const

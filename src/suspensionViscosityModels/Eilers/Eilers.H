@@ -62,7 +62,7 @@ struct EilersLaw
     {
         p = decltype(p)();  // keys left out on a re-read go back to defaults
         p.phiMax = get("phiMax", 0, 1, true, true, p.phiMax);
-        p.B = get("B", 0, GREAT, false, false, p.B);
+        p.B = get("B", 0, VGREAT, false, false, p.B);
     }
 
     scalar phiMax() const

@@ -62,7 +62,7 @@ struct KriegerDoughertyLaw
     {
         p = decltype(p)();  // keys left out on a re-read go back to defaults
         p.phiMax = get("phiMax", 0, 1, true, true, p.phiMax);
-        p.intrinsicViscosity = get("intrinsicViscosity", 0, GREAT, true, false, p.intrinsicViscosity);
+        p.intrinsicViscosity = get("intrinsicViscosity", 0, VGREAT, true, false, p.intrinsicViscosity);
     }
 
     scalar phiMax() const

@@ -63,7 +63,7 @@ struct MorrisBoulayLaw
     {
         p = decltype(p)();  // keys left out on a re-read go back to defaults
         p.phiMax = get("phiMax", 0, 1, true, true, p.phiMax);
-        p.Ks = get("Ks", 0, GREAT, false, false, p.Ks);
+        p.Ks = get("Ks", 0, VGREAT, false, false, p.Ks);
     }
 
     scalar phiMax() const

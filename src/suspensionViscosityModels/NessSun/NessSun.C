@@ -47,24 +47,24 @@ void Foam::viscosityModels::NessSun::readModelCoeffs()
     suspension::NessSunCoefficients c;
     suspension::SuspensionMaterial m;
 
-    m.d = readCoeff("d", dimLength, 0, GREAT, true, false);
-    m.rho = readCoeff("rho", dimDensity, 0, GREAT, true, false);
-    m.kn = readCoeff("kn", dimMass/sqr(dimTime), 0, GREAT, true, false);
+    m.d = readCoeff("d", dimLength, 0, VGREAT, true, false);
+    m.rho = readCoeff("rho", dimDensity, 0, VGREAT, true, false);
+    m.kn = readCoeff("kn", dimMass/sqr(dimTime), 0, VGREAT, true, false);
     m.etaF = m.rho*nuFluid_;
 
     c.phiC = readCoeff("phiC", dimless, 0, 1, true, true, c.phiC);
 
     // Prefactors are non-negative; exponents any real number
-    c.alphaHardC = readCoeff("alphaHardC", dimless, 0, GREAT, false, false, c.alphaHardC);
-    c.alphaQS = readCoeff("alphaQS", dimless, 0, GREAT, false, false, c.alphaQS);
-    c.alphaSoftC = readCoeff("alphaSoftC", dimless, 0, GREAT, false, false, c.alphaSoftC);
-    c.alphaHardF = readCoeff("alphaHardF", dimless, 0, GREAT, false, false, c.alphaHardF);
-    c.alphaSoftF = readCoeff("alphaSoftF", dimless, 0, GREAT, false, false, c.alphaSoftF);
-    c.betaHardC = readCoeff("betaHardC", dimless, -GREAT, GREAT, false, false, c.betaHardC);
-    c.betaQS = readCoeff("betaQS", dimless, -GREAT, GREAT, false, false, c.betaQS);
-    c.betaSoftC = readCoeff("betaSoftC", dimless, -GREAT, GREAT, false, false, c.betaSoftC);
-    c.betaHardF = readCoeff("betaHardF", dimless, -GREAT, GREAT, false, false, c.betaHardF);
-    c.betaSoftF = readCoeff("betaSoftF", dimless, -GREAT, GREAT, false, false, c.betaSoftF);
+    c.alphaHardC = readCoeff("alphaHardC", dimless, 0, VGREAT, false, false, c.alphaHardC);
+    c.alphaQS = readCoeff("alphaQS", dimless, 0, VGREAT, false, false, c.alphaQS);
+    c.alphaSoftC = readCoeff("alphaSoftC", dimless, 0, VGREAT, false, false, c.alphaSoftC);
+    c.alphaHardF = readCoeff("alphaHardF", dimless, 0, VGREAT, false, false, c.alphaHardF);
+    c.alphaSoftF = readCoeff("alphaSoftF", dimless, 0, VGREAT, false, false, c.alphaSoftF);
+    c.betaHardC = readCoeff("betaHardC", dimless, -VGREAT, VGREAT, false, false, c.betaHardC);
+    c.betaQS = readCoeff("betaQS", dimless, -VGREAT, VGREAT, false, false, c.betaQS);
+    c.betaSoftC = readCoeff("betaSoftC", dimless, -VGREAT, VGREAT, false, false, c.betaSoftC);
+    c.betaHardF = readCoeff("betaHardF", dimless, -VGREAT, VGREAT, false, false, c.betaHardF);
+    c.betaSoftF = readCoeff("betaSoftF", dimless, -VGREAT, VGREAT, false, false, c.betaSoftF);
 
     suspension::StressRatioParams& sr = c.stressRatio;
     const word lawName
@@ -79,13 +79,13 @@ void Foam::viscosityModels::NessSun::readModelCoeffs()
             << "    Allowed: NessSun (eq. 9, default), Trulsson" << nl
             << exit(FatalIOError);
     }
-    sr.alphaK = readCoeff("alphaK", dimless, 0, GREAT, false, false, sr.alphaK);
-    sr.mu0 = readCoeff("mu0", dimless, 0, GREAT, false, false, sr.mu0);
-    sr.mu1 = readCoeff("mu1", dimless, 0, GREAT, false, false, sr.mu1);
-    sr.mu2 = readCoeff("mu2", dimless, 0, GREAT, false, false, sr.mu2);
-    sr.muT1 = readCoeff("muT1", dimless, 0, GREAT, false, false, sr.muT1);
-    sr.muT2 = readCoeff("muT2", dimless, sr.muT1, GREAT, false, false, sr.muT2);
-    sr.KT0 = readCoeff("KT0", dimless, 0, GREAT, true, false, sr.KT0);
+    sr.alphaK = readCoeff("alphaK", dimless, 0, VGREAT, false, false, sr.alphaK);
+    sr.mu0 = readCoeff("mu0", dimless, 0, VGREAT, false, false, sr.mu0);
+    sr.mu1 = readCoeff("mu1", dimless, 0, VGREAT, false, false, sr.mu1);
+    sr.mu2 = readCoeff("mu2", dimless, 0, VGREAT, false, false, sr.mu2);
+    sr.muT1 = readCoeff("muT1", dimless, 0, VGREAT, false, false, sr.muT1);
+    sr.muT2 = readCoeff("muT2", dimless, sr.muT1, VGREAT, false, false, sr.muT2);
+    sr.KT0 = readCoeff("KT0", dimless, 0, VGREAT, true, false, sr.KT0);
 
     law_.set(c, m);
 

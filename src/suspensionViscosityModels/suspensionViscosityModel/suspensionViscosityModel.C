@@ -68,7 +68,7 @@ Foam::scalar Foam::viscosityModels::suspensionViscosityModel::readCoeff
             << coeffs_.name() << " is out of range." << nl
             << "    Allowed: " << key << " in "
             << (loOpen ? "(" : "[") << lo << ", ";
-        if (hi < GREAT)
+        if (hi < VGREAT)
         {
             FatalIOError << hi;
         }
@@ -207,7 +207,7 @@ Foam::viscosityModels::suspensionViscosityModel::suspensionViscosityModel
     phiFieldName_("alpha.particles"),
     nuFluid_(0),
     shearRateMin_(0),
-    nuMax_(GREAT),
+    nuMax_(VGREAT),
     nuRelax_(1),
     writeFields_(false),
     firstUpdate_(true),
@@ -255,11 +255,11 @@ bool Foam::viscosityModels::suspensionViscosityModel::read
             << exit(FatalIOError);
     }
 
-    nuFluid_ = readCoeff("nuFluid", dimViscosity, 0, GREAT, true, false);
+    nuFluid_ = readCoeff("nuFluid", dimViscosity, 0, VGREAT, true, false);
     shearRateMin_ =
-        readCoeff("shearRateMin", dimless/dimTime, 0, GREAT, false, false, 0.0);
+        readCoeff("shearRateMin", dimless/dimTime, 0, VGREAT, false, false, 0.0);
     nuMax_ =
-        readCoeff("nuMax", dimViscosity, 0, GREAT, true, false, 1e6*nuFluid_);
+        readCoeff("nuMax", dimViscosity, 0, VGREAT, true, false, 1e6*nuFluid_);
     nuRelax_ = readCoeff("nuRelax", dimless, 0, 1, true, false, 1.0);
     writeFields_ = coeffs_.getOrDefault<Switch>("writeFields", false);
 

@@ -1,0 +1,45 @@
+# OpenFOAM checks of libsuspensionViscosityModels, run through checkModel
+# (needs ./Allwmake: the library and testSuspensionViscosity).
+set(check ${CMAKE_CURRENT_SOURCE_DIR}/checkModel)
+
+# nu in every cell equals the plain C++ law, at many (phi, gammaDot) points,
+# and re-reading transportProperties picks up new coefficients
+foreach(model NessSun NessSunTrulsson KriegerDougherty MaronPierce Eilers MorrisBoulay
+              BoyerGuazzelliPouliquen)
+  add_test(NAME openfoam.homogeneousShear.${model} COMMAND ${check} ${model} -reread)
+endforeach()
+add_test(NAME openfoam.homogeneousShear.readsSolidFraction COMMAND ${check} NessSun -readAlpha)
+add_test(NAME openfoam.homogeneousShear.parallel COMMAND ${check} --parallel NessSun)
+
+# Bad input: each must stop with a message naming the key and what is allowed.
+# Entries are separated by commas here (checkModel turns them into ';').
+function(bad_input name pattern model entries)
+  add_test(NAME openfoam.badInput.${name}
+           COMMAND ${check} --expect-fail ${pattern} ${model} ${entries} ${ARGN})
+endfunction()
+bad_input(missingCoefficient "Missing required entry 'd'" NessSun "rho 1000, kn 100, nuFluid 1e-4,")
+bad_input(negativeStiffness "Entry 'kn' = -100 .*out of range" NessSun
+          "d 1e-4, rho 1000, kn -100, nuFluid 1e-4,")
+bad_input(negativeViscosity "Entry 'nuFluid' = -1e-05 .*out of range" NessSun
+          "d 1e-4, rho 1000, kn 100, nuFluid -1e-5,")
+bad_input(phiCOutOfRange "Entry 'phiC' = 1.2 .*out of range" NessSun
+          "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, phiC 1.2,")
+bad_input(negativePrefactor "Entry 'alphaQS' = -0.1 .*out of range" NessSun
+          "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, alphaQS -0.1,")
+bad_input(unknownStressRatioLaw "Unknown stressRatioLaw muI" NessSun
+          "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, stressRatioLaw muI,")
+bad_input(unknownModel "Unknown viscosityModel type NesSun" NesSun "nuFluid 1e-6,")
+bad_input(wrongDimensions "dimensions .0 2 0 0 0 0 0. provided do not match" NessSun
+          "d [0 2 0 0 0 0 0] 1e-4, rho 1000, kn 100, nuFluid 1e-4,")
+bad_input(solidFractionAboveOne "Solid fraction alpha.particles = .* outside .0, 1." NessSun
+          "d 1e-4, rho 1000, kn 100, nuFluid 1e-4," -phiRange "(0.5 1.2)")
+bad_input(solidFractionNegative "Solid fraction alpha.particles = -0.1 .* outside" NessSun
+          "d 1e-4, rho 1000, kn 100, nuFluid 1e-4," -phiRange "(-0.1 0.5)")
+bad_input(aboveMaxPacking "needs 0 <= alpha.particles < 0.64 .*set aboveMaxPacking cap" KriegerDougherty
+          "nuFluid 1e-6," -phiRange "(0.5 0.7)")
+bad_input(missingSolidFraction "solid fraction field 'alpha.solid'" NessSun
+          "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, phiField alpha.solid," -readAlpha)
+bad_input(solidFractionNamedPhi "phiField cannot be 'phi'" NessSun
+          "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, phiField phi,")
+bad_input(badAboveMaxPackingMode "aboveMaxPacking clip in .*EilersCoeffs" Eilers
+          "nuFluid 1e-6, aboveMaxPacking clip,")
