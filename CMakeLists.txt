@@ -17,6 +17,9 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 add_library(rheology INTERFACE)
 target_include_directories(rheology INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/rheology)
 
+# The tutorials' semi-analytic solutions
+add_subdirectory(src/semiAnalytic)
+
 option(SUSPENSION_BUILD_DEMSHEAR "Build the demShear DEM" ON)
 if(SUSPENSION_BUILD_DEMSHEAR AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/demShear/CMakeLists.txt)
   add_subdirectory(src/demShear)

@@ -18,3 +18,6 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/suspensionViscosityModels/CMakeLists.txt)
   add_subdirectory(suspensionViscosityModels)
 endif()
+
+# Tutorials (coarse, through their Allrun)
+add_subdirectory(tutorials)

@@ -1,0 +1,112 @@
+// Minimal readers for what the tutorials hand to suspensionProfiles: the
+// text that `foamDictionary -value` prints for a field entry ("uniform
+// (1 2 3)", "nonuniform List<vector> 2((1 2 3)(4 5 6))", scalar lists
+// likewise) and the flat "key value;" entries of an expanded coefficients
+// dictionary (`foamDictionary -entry NessSunCoeffs -expand`).
+#ifndef SUSPENSION_SEMI_ANALYTIC_FOAM_TEXT_HPP
+#define SUSPENSION_SEMI_ANALYTIC_FOAM_TEXT_HPP
+
+#include <array>
+#include <cctype>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace suspension {
+
+inline std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// All numbers of a field entry's value, in order, after the list size (for
+/// nonuniform lists) or after "uniform". Vectors come out flattened.
+inline std::vector<double> foamNumbers(const std::string& text) {
+  std::string t = text;
+  const bool nonuniform = t.find("nonuniform") != std::string::npos;
+  size_t pos = 0;
+  if (nonuniform) {
+    // skip "nonuniform List<type> N" up to the opening parenthesis
+    pos = t.find('(', t.find("List<") == std::string::npos ? 0 : t.find('>'));
+  } else {
+    pos = t.find("uniform");
+    pos = (pos == std::string::npos) ? 0 : pos + 7;
+  }
+  for (size_t i = pos; i < t.size(); ++i)
+    if (t[i] == '(' || t[i] == ')' || t[i] == ';') t[i] = ' ';
+  std::istringstream in(t.substr(pos));
+  std::vector<double> v;
+  std::string tok;
+  while (in >> tok) v.push_back(std::stod(tok));
+  return v;
+}
+
+/// The x, y or z components (component 0, 1, 2) of a vector field's values
+inline std::vector<double> foamComponent(const std::string& text, int component) {
+  const std::vector<double> n = foamNumbers(text);
+  if (n.size() % 3 != 0) throw std::runtime_error("not a vector list: " + text.substr(0, 80));
+  std::vector<double> out;
+  for (size_t i = component; i < n.size(); i += 3) out.push_back(n[i]);
+  return out;
+}
+
+/// Flat "key value;" pairs of the sub-dictionary `block` (e.g.
+/// NessSunCoeffs) of a dictionary printed by `foamDictionary -expand`, or of
+/// the whole text if it has no such block. Comments and nested
+/// sub-dictionaries are skipped; "key [dims] value;" gives value.
+inline std::map<std::string, std::string> foamEntries(const std::string& text,
+                                                      const std::string& block = "") {
+  // strip // comments
+  std::string t;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '/' && i + 1 < text.size() && text[i + 1] == '/') {
+      while (i < text.size() && text[i] != '\n') ++i;
+    }
+    if (i < text.size()) t += text[i];
+  }
+  size_t begin = 0, end = t.size();
+  if (!block.empty()) {
+    size_t k = t.find(block);
+    while (k != std::string::npos) {
+      const size_t after = t.find_first_not_of(" \t\r\n", k + block.size());
+      if (after != std::string::npos && t[after] == '{') break;
+      k = t.find(block, k + 1);
+    }
+    if (k == std::string::npos) throw std::runtime_error("no sub-dictionary " + block);
+    begin = t.find('{', k) + 1;
+    int depth = 1;
+    for (end = begin; end < t.size() && depth > 0; ++end) {
+      if (t[end] == '{') ++depth;
+      if (t[end] == '}') --depth;
+    }
+    --end;
+  }
+  std::map<std::string, std::string> m;
+  std::string stmt;
+  int depth = 0;
+  for (size_t i = begin; i < end; ++i) {
+    const char ch = t[i];
+    if (ch == '{') { ++depth; stmt.clear(); continue; }
+    if (ch == '}') { --depth; stmt.clear(); continue; }
+    if (depth > 0) continue;
+    if (ch != ';') { stmt += ch; continue; }
+    std::istringstream s(stmt);
+    std::string key, value, tok;
+    if (s >> key) {
+      while (s >> tok) value = tok;
+      m[key] = value;
+    }
+    stmt.clear();
+  }
+  return m;
+}
+
+}  // namespace suspension
+
+#endif

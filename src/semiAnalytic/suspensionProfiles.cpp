@@ -1,0 +1,191 @@
+// suspensionProfiles: semi-analytic solutions of the tutorials' flows for a
+// uniform-phi Ness-Sun suspension, and their comparison with OpenFOAM.
+//
+//   suspensionProfiles channel --coeffs C --phi 0.6 --G 2.3 --h 5e-3
+//       [--foam-y Y --foam-u U --foam-tau TAU --csv out.csv --tol-u 0.01 --tol-tau 0.01]
+//   suspensionProfiles couette --coeffs C --phi 0.6 --U 0.1 --H 5e-3 [...]
+//   suspensionProfiles taylorCouette --coeffs C --phi 0.6 --Ri 0.01 --Ro 0.03 --omega 10 [...]
+//
+// C is constant/transportProperties as `foamDictionary -expand` prints it
+// (so #include'd coefficient files count); its NessSunCoeffs are used.
+// The OpenFOAM inputs are the values foamDictionary prints for the cell
+// centres (C), U, and the wall shear stress (kinematic, from the
+// wallShearStress function object). Prints the relative L2 error of the
+// velocity and the wall shear stress error; exits 1 when above tolerance.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "FoamText.hpp"
+#include "NessSunCoefficientsIO.hpp"
+#include "Profiles.hpp"
+
+using namespace suspension;
+
+namespace {
+
+struct Comparison {
+  std::string foamY, foamU, foamTau, csv;
+  double tolU = -1.0, tolTau = -1.0;
+  int radialComponent = -1;  // for Taylor-Couette: positions are (x, y)
+};
+
+// Compare OpenFOAM's profile with the semi-analytic one at its positions.
+int compare(const Comparison& c, const std::function<double(double)>& exact, double tauExact,
+            double rho, const char* posName, int velComponent) {
+  if (c.foamY.empty() || c.foamU.empty()) return 0;
+  const std::string cText = readText(c.foamY), uText = readText(c.foamU);
+  std::vector<double> pos, u;
+  if (c.radialComponent >= 0) {
+    // cylindrical: r from (x, y), azimuthal velocity (-y ux + x uy)/r
+    const auto x = foamComponent(cText, 0), y = foamComponent(cText, 1);
+    const auto ux = foamComponent(uText, 0), uy = foamComponent(uText, 1);
+    for (size_t i = 0; i < x.size(); ++i) {
+      const double r = std::hypot(x[i], y[i]);
+      pos.push_back(r);
+      u.push_back((-y[i] * ux[i] + x[i] * uy[i]) / r);
+    }
+  } else {
+    pos = foamComponent(cText, 1);
+    u = foamComponent(uText, velComponent);
+  }
+  if (pos.size() != u.size()) {
+    std::cerr << "suspensionProfiles: " << pos.size() << " positions but " << u.size()
+              << " velocities\n";
+    return 2;
+  }
+  std::vector<size_t> order(pos.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return pos[a] < pos[b]; });
+
+  double num = 0.0, den = 0.0;
+  std::FILE* out = c.csv.empty() ? nullptr : std::fopen((c.csv + ".tmp").c_str(), "w");
+  if (out) std::fprintf(out, "%s,U_openfoam,U_semianalytic\n", posName);
+  for (size_t k : order) {
+    const double ue = exact(pos[k]);
+    num += (u[k] - ue) * (u[k] - ue);
+    den += ue * ue;
+    if (out) std::fprintf(out, "%.10g,%.10g,%.10g\n", pos[k], u[k], ue);
+  }
+  if (out) {
+    std::fclose(out);
+    std::rename((c.csv + ".tmp").c_str(), c.csv.c_str());  // never a half-written file
+  }
+  const double errU = std::sqrt(num / den);
+  std::printf("velocity profile: relative L2 error %.3e over %zu cells\n", errU, pos.size());
+
+  double errTau = 0.0;
+  if (!c.foamTau.empty()) {
+    const std::vector<double> t = foamNumbers(readText(c.foamTau));
+    // mean magnitude over the wall faces (kinematic, times rho)
+    double sum = 0.0;
+    size_t n = 0;
+    for (size_t i = 0; i + 2 < t.size(); i += 3, ++n)
+      sum += std::sqrt(t[i] * t[i] + t[i + 1] * t[i + 1] + t[i + 2] * t[i + 2]);
+    const double tauFoam = rho * sum / std::max<size_t>(n, 1);
+    errTau = std::fabs(tauFoam - tauExact) / tauExact;
+    std::printf("wall shear stress: OpenFOAM %.6g Pa, semi-analytic %.6g Pa, relative error %.3e\n",
+                tauFoam, tauExact, errTau);
+  }
+  bool ok = true;
+  if (c.tolU >= 0 && !(errU <= c.tolU)) {
+    std::printf("FAIL: velocity error %.3e above tolerance %.3e\n", errU, c.tolU);
+    ok = false;
+  }
+  if (c.tolTau >= 0 && !c.foamTau.empty() && !(errTau <= c.tolTau)) {
+    std::printf("FAIL: wall shear stress error %.3e above tolerance %.3e\n", errTau, c.tolTau);
+    ok = false;
+  }
+  return ok ? 0 : 1;
+}
+
+void describe(const NessSunLaw& law, double phi, double gammaDot, const char* where) {
+  const NessSunState s = law.state(phi, gammaDot);
+  std::printf("%s: gammaDot %.4g 1/s, gammaDotHat %.3g, St %.3g, regime %s, fluid share %.2f\n",
+              where, gammaDot, s.gammaDotHat, s.St, name(s.regime), s.fluidFraction());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Semi-analytic profiles of the Ness-Sun law for the tutorials' flows"};
+  app.require_subcommand(1);
+  std::string coeffsFile;
+  double phi = 0.0;
+  Comparison cmp;
+
+  auto common = [&](CLI::App* s) {
+    s->add_option("--coeffs", coeffsFile, "transportProperties as printed by foamDictionary -expand (its NessSunCoeffs are used)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    s->add_option("--phi", phi, "uniform solid fraction [-]")->required()->check(CLI::Range(0.0, 1.0));
+    s->add_option("--foam-y", cmp.foamY, "OpenFOAM cell centres (foamDictionary -value of C)");
+    s->add_option("--foam-u", cmp.foamU, "OpenFOAM velocity (foamDictionary -value of U)");
+    s->add_option("--foam-tau", cmp.foamTau, "OpenFOAM wall shear stress on the wall patch");
+    s->add_option("--csv", cmp.csv, "write position, OpenFOAM and semi-analytic velocity");
+    s->add_option("--tol-u", cmp.tolU, "fail above this relative L2 velocity error");
+    s->add_option("--tol-tau", cmp.tolTau, "fail above this wall shear stress error");
+  };
+
+  double G = 0.0, h = 0.0, Uw = 0.0, H = 0.0, Ri = 0.0, Ro = 0.0, omega = 0.0;
+  CLI::App* ch = app.add_subcommand("channel", "plane Poiseuille flow, walls at y = 0 and 2h");
+  common(ch);
+  ch->add_option("--G", G, "kinematic pressure gradient [m/s^2]")->required()->check(CLI::PositiveNumber);
+  ch->add_option("--h", h, "channel half-width [m]")->required()->check(CLI::PositiveNumber);
+
+  CLI::App* co = app.add_subcommand("couette", "planar Couette flow, top wall at y = H moving at U");
+  common(co);
+  co->add_option("--U", Uw, "top wall speed [m/s]")->required()->check(CLI::PositiveNumber);
+  co->add_option("--H", H, "gap [m]")->required()->check(CLI::PositiveNumber);
+
+  CLI::App* tc = app.add_subcommand("taylorCouette", "wide-gap Taylor-Couette, inner cylinder rotating");
+  common(tc);
+  tc->add_option("--Ri", Ri, "inner radius [m]")->required()->check(CLI::PositiveNumber);
+  tc->add_option("--Ro", Ro, "outer radius [m]")->required()->check(CLI::PositiveNumber);
+  tc->add_option("--omega", omega, "inner angular velocity [rad/s]")->required()->check(CLI::PositiveNumber);
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const auto entries = foamEntries(readText(coeffsFile), "NessSunCoeffs");
+    const NessSunLaw law(coefficientsFromEntries(entries), materialFromEntries(entries));
+    const double rho = law.material().rho;
+
+    if (ch->parsed()) {
+      const ChannelProfile p(law, phi, G, h);
+      std::printf("channel: phi %.4g, yield stress %.6g Pa, wall shear stress %.6g Pa, plug half-width %.4g m (%.1f%% of h)\n",
+                  phi, law.yieldStress(phi), p.wallShearStress(), p.plugHalfWidth(),
+                  100.0 * p.plugHalfWidth() / h);
+      describe(law, phi, p.shearRateAt(h), "at the wall");
+      return compare(cmp, [&](double y) { return p.velocity(y); }, p.wallShearStress(), rho, "y", 0);
+    }
+    if (co->parsed()) {
+      const double gd = Uw / H;
+      const double tau = law.shearStress(phi, gd);
+      std::printf("couette: phi %.4g, shear stress %.6g Pa (yield stress %.6g Pa)\n", phi, tau,
+                  law.yieldStress(phi));
+      describe(law, phi, gd, "everywhere");
+      return compare(cmp, [&](double y) { return gd * y; }, tau, rho, "y", 0);
+    }
+    if (tc->parsed()) {
+      if (!(Ro > Ri)) throw std::runtime_error("--Ro must exceed --Ri");
+      const TaylorCouetteProfile p(law, phi, Ri, Ro, omega);
+      std::printf("taylorCouette: phi %.4g, inner wall stress %.6g Pa, yield stress %.6g Pa, torque %.6g N (per m), sheared band to r = %.5g m (%.1f%% of the gap)\n",
+                  phi, p.innerWallShearStress(), law.yieldStress(phi), p.torquePerLength(),
+                  p.bandEdge(), 100.0 * (p.bandEdge() - Ri) / (Ro - Ri));
+      cmp.radialComponent = 0;
+      return compare(cmp, [&](double r) { return p.velocity(r); }, p.innerWallShearStress(), rho,
+                     "r", 0);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "suspensionProfiles: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
