@@ -1,0 +1,355 @@
+#include "Simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "analysis/BlockAverage.hpp"
+#include "io/Files.hpp"
+#include "state/Initialise.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace demShear {
+
+namespace fs = std::filesystem;
+
+Simulation::Simulation(const RunConfig& c) : cfg_(c) {
+  cfg_.validate();
+#ifdef _OPENMP
+  if (cfg_.threads > 0) omp_set_num_threads(int(cfg_.threads));
+#endif
+  ff_.withLubrication = cfg_.lubrication && cfg_.etaHat > 0.0;
+  ff_.lubrication.etaF = cfg_.etaHat;
+  ff_.lubrication.hInner = cfg_.hInner;
+  ff_.lubrication.hOuter = cfg_.hOuter;
+  ff_.contact.kn = 1.0;
+  ff_.contact.kt = cfg_.ktOverKn;
+  ff_.contact.friction = cfg_.friction;
+  box_.gammaDot = cfg_.gammaDotHat;
+}
+
+void Simulation::initialise() {
+  demShear::initialise(p_, box_, std::size_t(cfg_.particles), cfg_.phi, cfg_.sizeRatio,
+                       std::uint64_t(cfg_.seed));
+  box_.gammaDot = cfg_.gammaDotHat;
+  // affine start: streaming velocity and the rotation of the mean flow
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    p_.vx[i] = box_.streaming(p_.y[i]);
+    p_.wz[i] = -0.5 * box_.gammaDot;
+  }
+  integ_.dt = stableTimeStep(p_, ff_, cfg_.dtSafety);
+  const double maxRadius = 0.5 * cfg_.sizeRatio;
+  list_.cutoff = ff_.range(maxRadius);
+  list_.skin = 0.3;
+  const double minL = box_.L.minCoeff();
+  if (minL < 2.0 * (list_.cutoff + list_.skin))
+    throw ConfigError("the box (" + std::to_string(minL) + " d) is too small for " +
+                      std::to_string(cfg_.particles) +
+                      " particles: it must exceed twice the interaction range; use more particles");
+  list_.build(p_, box_);
+  lastSums_ = ff_.compute(p_, box_, list_, 0.0);  // dt = 0: springs start unstretched
+  step_ = 0;
+  samples_.clear();
+  setIntervals();
+}
+
+void Simulation::setIntervals() {
+  // strains to step counts
+  const double perStep = box_.gammaDot * integ_.dt;
+  auto every = [perStep](double strain) {
+    return strain > 0 ? std::max(1L, long(std::llround(strain / perStep))) : 0L;
+  };
+  sampleEvery_ = every(cfg_.sampleStrain);
+  checkpointEvery_ = every(cfg_.checkpointStrain);
+  snapshotEvery_ = every(cfg_.snapshotStrain);
+}
+
+void Simulation::refreshForces() {
+  // re-evaluate without advancing the springs: rebuild with the same state
+  NeighbourList copy = list_;
+  lastSums_ = ff_.compute(p_, box_, copy, 0.0);
+}
+
+void Simulation::step() {
+  integ_.kick(p_, ff_);
+  integ_.drift(p_, box_);
+  if (list_.needsRebuild(p_, box_)) list_.build(p_, box_);
+  lastSums_ = ff_.compute(p_, box_, list_, integ_.dt);
+  integ_.kick(p_, ff_);
+  ++step_;
+}
+
+void Simulation::sample() {
+  Sample s;
+  s.strain = box_.strain;
+  s.stress = stressSample(lastSums_, p_, box_);
+  s.fabricContact = fabric(lastSums_.contactFabric, lastSums_.contacts);
+  s.fabricLub = fabric(lastSums_.lubFabric, lastSums_.lubricated);
+  s.contacts = lastSums_.contacts;
+  s.lubricated = lastSums_.lubricated;
+  samples_.push_back(s);
+}
+
+void Simulation::run(bool progress) {
+  fs::create_directories(cfg_.output);
+  const long total = long(std::ceil(cfg_.strain / (box_.gammaDot * integ_.dt) - 1e-9));
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  auto last = t0;
+  const long step0 = step_;
+  while (step_ < total) {
+    step();
+    if (step_ % sampleEvery_ == 0) sample();
+    if (checkpointEvery_ > 0 && step_ % checkpointEvery_ == 0 && step_ < total) {
+      list_.build(p_, box_);  // same list in a restarted run as here
+      writeCheckpoint(cfg_.output + "/checkpoint.bin");
+    }
+    if (snapshotEvery_ > 0 && step_ % snapshotEvery_ == 0) {
+      char name[64];
+      std::snprintf(name, sizeof name, "/snapshot_%08ld.xyz", step_);
+      writeSnapshot(cfg_.output + name);
+    }
+    if (progress) {
+      const auto now = clock::now();
+      if (std::chrono::duration<double>(now - last).count() > 2.0 || step_ == total) {
+        last = now;
+        const double el = std::chrono::duration<double>(now - t0).count();
+        const double rate = double(step_ - step0) / std::max(el, 1e-9);
+        const double left = double(total - step_) / std::max(rate, 1e-9);
+        double sxy = 0, P = 0;
+        if (!samples_.empty()) {
+          const Mat3 s = samples_.back().stress.total();
+          sxy = s(0, 1);
+          P = StressSample::pressure(s);
+        }
+        std::fprintf(stderr,
+                     "\rstrain %.3f/%.3f (%5.1f%%)  %.3g particle-steps/s  left %5.0f s  "
+                     "sigmaXY^ %.3e  P^ %.3e   ",
+                     box_.strain, cfg_.strain, 100.0 * double(step_) / double(total),
+                     rate * double(p_.size()), left, sxy, P);
+        std::fflush(stderr);
+      }
+    }
+  }
+  if (progress) std::fprintf(stderr, "\n");
+  writeResults();
+  // a finished run needs no checkpoint
+  std::error_code ec;
+  fs::remove(cfg_.output + "/checkpoint.bin", ec);
+}
+
+// ---------------------------------------------------------------- output
+
+void Simulation::writeSnapshot(const std::string& path) const {
+  // extended XYZ: OVITO and ParaView read it
+  writeAtomically(path, [&](std::ostream& o) {
+    o << p_.size() << "\n";
+    o.precision(10);
+    o << "Lattice=\"" << box_.L.x() << " 0 0 0 " << box_.L.y() << " 0 0 0 " << box_.L.z()
+      << "\" Properties=species:S:1:pos:R:3:velo:R:3:radius:R:1 Time=" << step_ * integ_.dt
+      << " strain=" << box_.strain << " offset=" << box_.offset() << "\n";
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      o << (p_.radius[i] > 0.5 + 1e-9 ? "L " : "S ") << p_.x[i] << " " << p_.y[i] << " " << p_.z[i]
+        << " " << p_.vx[i] << " " << p_.vy[i] << " " << p_.vz[i] << " " << p_.radius[i] << "\n";
+  });
+}
+
+void Simulation::writeResults() const {
+  fs::create_directories(cfg_.output);
+  writeAtomically(cfg_.output + "/timeseries.csv", [&](std::ostream& o) {
+    o.precision(10);
+    o << "strain,sigmaXY,sigmaXY_contact,sigmaXY_fluid,sigmaXY_kinetic,P,P_contact,P_fluid,"
+         "P_kinetic,N1,N2,A12_contact,A12_lubrication,contacts,lubricated\n";
+    for (const Sample& s : samples_) {
+      const Mat3 t = s.stress.total();
+      o << s.strain << "," << t(0, 1) << "," << s.stress.contact(0, 1) << "," << s.stress.fluid(0, 1)
+        << "," << s.stress.kinetic(0, 1) << "," << StressSample::pressure(t) << ","
+        << StressSample::pressure(s.stress.contact) << "," << StressSample::pressure(s.stress.fluid)
+        << "," << StressSample::pressure(s.stress.kinetic) << "," << t(0, 0) - t(1, 1) << ","
+        << t(1, 1) - t(2, 2) << "," << s.fabricContact(0, 1) << "," << s.fabricLub(0, 1) << ","
+        << s.contacts << "," << s.lubricated << "\n";
+    }
+  });
+
+  // steady state: samples past the transient
+  std::vector<const Sample*> steady;
+  for (const Sample& s : samples_)
+    if (s.strain >= cfg_.transientStrain) steady.push_back(&s);
+  auto series = [&](auto f) {
+    std::vector<double> v;
+    for (const Sample* s : steady) v.push_back(f(*s));
+    return blockAverage(v);
+  };
+  auto me = [](const MeanError& m) {
+    return nlohmann::json{{"mean", m.mean}, {"error", std::isnan(m.error) ? nlohmann::json() : nlohmann::json(m.error)}};
+  };
+  const MeanError sT = series([](const Sample& s) { return s.stress.total()(0, 1); });
+  const MeanError sC = series([](const Sample& s) { return s.stress.contact(0, 1); });
+  const MeanError sF = series([](const Sample& s) { return s.stress.fluid(0, 1); });
+  const MeanError sK = series([](const Sample& s) { return s.stress.kinetic(0, 1); });
+  const MeanError pT = series([](const Sample& s) { return StressSample::pressure(s.stress.total()); });
+  const MeanError pC = series([](const Sample& s) { return StressSample::pressure(s.stress.contact); });
+  const MeanError pF = series([](const Sample& s) { return StressSample::pressure(s.stress.fluid); });
+  const MeanError pK = series([](const Sample& s) { return StressSample::pressure(s.stress.kinetic); });
+  const MeanError aC = series([](const Sample& s) { return s.fabricContact(0, 1); });
+  const MeanError aL = series([](const Sample& s) { return s.fabricLub(0, 1); });
+
+  const double g = cfg_.gammaDotHat, eta = cfg_.etaHat;
+  nlohmann::json j;
+  j["phi"] = cfg_.phi;
+  j["particles"] = cfg_.particles;
+  j["gammaDotHat"] = g;
+  j["etaHat"] = eta;
+  j["St"] = eta > 0 ? nlohmann::json(g / eta) : nlohmann::json();
+  j["friction"] = cfg_.friction;
+  j["seed"] = cfg_.seed;
+  j["lubrication"] = ff_.withLubrication;
+  j["lengthUnit"] = "small-particle diameter d";
+  j["strain"] = box_.strain;
+  j["timeStep"] = integ_.dt;
+  j["steadySamples"] = steady.size();
+  j["sigmaXYHat"] = {{"total", me(sT)}, {"contact", me(sC)}, {"fluid", me(sF)}, {"kinetic", me(sK)}};
+  j["PHat"] = {{"total", me(pT)}, {"contact", me(pC)}, {"fluid", me(pF)}, {"kinetic", me(pK)}};
+  j["etaS"] = eta > 0 ? nlohmann::json(sT.mean / (eta * g)) : nlohmann::json();
+  j["mu"] = sT.mean / pT.mean;
+  j["IV"] = eta * g / pT.mean;
+  j["II"] = g / std::sqrt(pT.mean);
+  j["fabricA12"] = {{"contact", me(aC)}, {"lubrication", me(aL)}};
+  j["correlationLength"] = nullptr;  // not computed yet (issue 5)
+  writeAtomically(cfg_.output + "/summary.json", [&](std::ostream& o) { o << j.dump(2) << "\n"; });
+  writeSnapshot(cfg_.output + "/final.xyz");
+}
+
+// ----------------------------------------------------------- checkpoints
+
+namespace {
+
+const char kMagic[] = "demShear-checkpoint-1";
+
+template <class T>
+void put(std::ostream& o, const T& v) {
+  o.write(reinterpret_cast<const char*>(&v), sizeof v);
+}
+template <class T>
+void get(std::istream& i, T& v) {
+  i.read(reinterpret_cast<char*>(&v), sizeof v);
+  if (!i) throw std::runtime_error("checkpoint is truncated");
+}
+template <class T>
+void putVec(std::ostream& o, const std::vector<T>& v) {
+  put(o, std::uint64_t(v.size()));
+  o.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(T)));
+}
+template <class T>
+void getVec(std::istream& i, std::vector<T>& v) {
+  std::uint64_t n;
+  get(i, n);
+  v.resize(n);
+  i.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(T)));
+  if (!i) throw std::runtime_error("checkpoint is truncated");
+}
+void putString(std::ostream& o, const std::string& s) {
+  put(o, std::uint64_t(s.size()));
+  o.write(s.data(), std::streamsize(s.size()));
+}
+std::string getString(std::istream& i) {
+  std::uint64_t n;
+  get(i, n);
+  if (n > (1u << 20)) throw std::runtime_error("not a demShear checkpoint");
+  std::string s(n, '\0');
+  i.read(&s[0], std::streamsize(n));
+  return s;
+}
+
+}  // namespace
+
+void Simulation::writeCheckpoint(const std::string& path) const {
+  writeAtomically(
+      path,
+      [&](std::ostream& o) {
+        putString(o, kMagic);
+        putString(o, cfg_.fingerprint());
+        int threads = 1;
+#ifdef _OPENMP
+        threads = omp_get_max_threads();
+#endif
+        put(o, threads);
+        put(o, step_);
+        put(o, box_.strain);
+        put(o, box_.L);
+        put(o, integ_.dt);
+        for (auto* v : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz, &p_.radius})
+          putVec(o, *v);
+        putVec(o, list_.rowStart);
+        putVec(o, list_.partner);
+        for (auto* v : {&list_.hx, &list_.hy, &list_.hz}) putVec(o, *v);
+        for (auto* v : {&ff_.fx, &ff_.fy, &ff_.fz, &ff_.tx, &ff_.ty, &ff_.tz}) putVec(o, *v);
+        put(o, lastSums_);
+        put(o, std::uint64_t(samples_.size()));
+        for (const Sample& s : samples_) put(o, s);
+      },
+      true);
+}
+
+void Simulation::restart(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError("--restart " + path + ": cannot read the file");
+  try {
+    if (getString(in) != kMagic) throw std::runtime_error("not a demShear checkpoint");
+    const std::string fp = getString(in);
+    if (fp != cfg_.fingerprint())
+      throw ConfigError("--restart " + path + " was written by a run with other settings:\n  file: " + fp +
+                        "\n  now:  " + cfg_.fingerprint());
+    int threads;
+    get(in, threads);
+    int now = 1;
+#ifdef _OPENMP
+    now = omp_get_max_threads();
+#endif
+    if (threads != now)
+      std::fprintf(stderr,
+                   "demShear: warning: the checkpoint was written with %d threads, this run has %d: "
+                   "the result will equal the uninterrupted run only to round-off\n",
+                   threads, now);
+    get(in, step_);
+    get(in, box_.strain);
+    get(in, box_.L);
+    get(in, integ_.dt);
+    p_.resize(0);
+    for (auto* v : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz, &p_.radius})
+      getVec(in, *v);
+    const std::size_t n = p_.x.size();
+    p_.mass.resize(n);
+    p_.inertia.resize(n);
+    for (std::size_t i = 0; i < n; ++i) p_.setRadius(i, p_.radius[i]);
+    getVec(in, list_.rowStart);
+    getVec(in, list_.partner);
+    for (auto* v : {&list_.hx, &list_.hy, &list_.hz}) getVec(in, *v);
+    for (auto* v : {&ff_.fx, &ff_.fy, &ff_.fz, &ff_.tx, &ff_.ty, &ff_.tz}) getVec(in, *v);
+    get(in, lastSums_);
+    std::uint64_t ns;
+    get(in, ns);
+    samples_.resize(ns);
+    for (Sample& s : samples_) get(in, s);
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ConfigError("--restart " + path + ": " + e.what());
+  }
+  box_.gammaDot = cfg_.gammaDotHat;
+  list_.cutoff = ff_.range(0.5 * cfg_.sizeRatio);
+  list_.skin = 0.3;
+  list_.markBuilt(p_, box_);
+  setIntervals();
+}
+
+}  // namespace demShear

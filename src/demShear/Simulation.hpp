@@ -1,0 +1,72 @@
+// One simple-shear run: state, physics, sampling, checkpoints, output.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "analysis/Stress.hpp"
+#include "io/Config.hpp"
+#include "physics/ForceField.hpp"
+#include "physics/Integrator.hpp"
+#include "state/Box.hpp"
+#include "state/NeighbourList.hpp"
+#include "state/Particles.hpp"
+
+namespace demShear {
+
+/// One row of the time series
+struct Sample {
+  double strain;
+  StressSample stress;
+  Mat3 fabricContact, fabricLub;
+  long contacts, lubricated;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const RunConfig& c);
+
+  /// Fresh initial state from the seed
+  void initialise();
+  /// Continue from a checkpoint written by a run with the same settings
+  void restart(const std::string& checkpointPath);
+  /// Run to the configured strain; progress on stderr when `progress`
+  void run(bool progress);
+  /// Write summary.json, timeseries.csv and the final snapshot
+  void writeResults() const;
+
+  // For tests and benchmarks
+  void step();
+  const Particles& particles() const { return p_; }
+  Particles& particles() { return p_; }
+  const LeesEdwardsBox& box() const { return box_; }
+  LeesEdwardsBox& box() { return box_; }
+  const ForceField& forces() const { return ff_; }
+  const std::vector<Sample>& samples() const { return samples_; }
+  double timeStep() const { return integ_.dt; }
+  long steps() const { return step_; }
+  /// Recompute the forces at the current state without advancing springs
+  void refreshForces();
+
+  void writeCheckpoint(const std::string& path) const;
+
+ private:
+  void sample();
+  void setIntervals();
+  void writeSnapshot(const std::string& path) const;
+
+  RunConfig cfg_;
+  Particles p_;
+  LeesEdwardsBox box_;
+  NeighbourList list_;
+  ForceField ff_;
+  Integrator integ_;
+  PairSums lastSums_;
+  std::vector<Sample> samples_;
+  long step_ = 0;
+  long sampleEvery_ = 1;
+  long checkpointEvery_ = 0;
+  long snapshotEvery_ = 0;
+};
+
+}  // namespace demShear

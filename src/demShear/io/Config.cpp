@@ -1,0 +1,150 @@
+#include "Config.hpp"
+
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace demShear {
+
+namespace {
+
+std::string where(const toml::node& n, const std::string& path, const std::string& key) {
+  std::ostringstream s;
+  s << path << ":" << n.source().begin.line << ": " << key;
+  return s.str();
+}
+
+}  // namespace
+
+void RunConfig::readToml(const std::string& path) {
+  toml::table t;
+  try {
+    t = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << path << ":" << e.source().begin.line << ": " << e.description();
+    throw ConfigError(s.str());
+  }
+
+  // every known key: its table, type and member
+  struct Key {
+    const char* table;
+    const char* key;
+    char kind;  // d: double, i: integer, b: bool, s: string
+    void* member;
+  };
+  const Key keys[] = {
+      {"system", "phi", 'd', &phi},
+      {"system", "particles", 'i', &particles},
+      {"system", "sizeRatio", 'd', &sizeRatio},
+      {"system", "seed", 'i', &seed},
+      {"flow", "gammaDotHat", 'd', &gammaDotHat},
+      {"flow", "etaHat", 'd', &etaHat},
+      {"contact", "friction", 'd', &friction},
+      {"contact", "ktOverKn", 'd', &ktOverKn},
+      {"lubrication", "enabled", 'b', &lubrication},
+      {"lubrication", "hInner", 'd', &hInner},
+      {"lubrication", "hOuter", 'd', &hOuter},
+      {"run", "strain", 'd', &strain},
+      {"run", "transientStrain", 'd', &transientStrain},
+      {"run", "dtSafety", 'd', &dtSafety},
+      {"run", "sampleStrain", 'd', &sampleStrain},
+      {"run", "checkpointStrain", 'd', &checkpointStrain},
+      {"run", "snapshotStrain", 'd', &snapshotStrain},
+      {"run", "threads", 'i', &threads},
+      {"run", "output", 's', &output},
+  };
+
+  for (const auto& [tname, tnode] : t) {
+    const std::string table(tname.str());
+    const toml::table* sub = tnode.as_table();
+    bool knownTable = false;
+    for (const Key& k : keys) knownTable = knownTable || table == k.table;
+    if (!sub || !knownTable)
+      throw ConfigError(where(tnode, path, table) +
+                        ": unknown table (allowed: [system], [flow], [contact], [lubrication], [run])");
+    for (const auto& [kname, node] : *sub) {
+      const std::string key(kname.str());
+      const Key* found = nullptr;
+      std::string allowed;
+      for (const Key& k : keys) {
+        if (table != k.table) continue;
+        allowed += std::string(allowed.empty() ? "" : ", ") + k.key;
+        if (key == k.key) found = &k;
+      }
+      const std::string full = table + "." + key;
+      if (!found) throw ConfigError(where(node, path, full) + ": unknown key (allowed in [" + table + "]: " + allowed + ")");
+      switch (found->kind) {
+        case 'd': {
+          auto v = node.value<double>();
+          if (!v) throw ConfigError(where(node, path, full) + ": must be a number");
+          *static_cast<double*>(found->member) = *v;
+          break;
+        }
+        case 'i': {
+          auto v = node.value<std::int64_t>();
+          if (!v || !node.is_integer()) throw ConfigError(where(node, path, full) + ": must be an integer");
+          *static_cast<std::int64_t*>(found->member) = *v;
+          break;
+        }
+        case 'b': {
+          auto v = node.value<bool>();
+          if (!v) throw ConfigError(where(node, path, full) + ": must be true or false");
+          *static_cast<bool*>(found->member) = *v;
+          break;
+        }
+        default: {
+          auto v = node.value<std::string>();
+          if (!v) throw ConfigError(where(node, path, full) + ": must be a string");
+          *static_cast<std::string*>(found->member) = *v;
+        }
+      }
+      source[key == "enabled" ? "lubrication" : key] = where(node, path, full);
+    }
+  }
+}
+
+void RunConfig::validate() const {
+  auto src = [this](const std::string& key, const std::string& flag) {
+    auto it = source.find(key);
+    return it != source.end() ? it->second : flag + " (default)";
+  };
+  auto check = [&](bool ok, const std::string& key, const std::string& flag, const std::string& rule,
+                   double value) {
+    if (!ok) {
+      std::ostringstream s;
+      s << src(key, flag) << " " << rule << ", got " << value;
+      throw ConfigError(s.str());
+    }
+  };
+  check(phi > 0.0 && phi < 0.74, "phi", "--phi",
+        "must lie in (0, 0.74): no packing of spheres is denser than 0.74", phi);
+  check(particles >= 2, "particles", "--particles", "must be >= 2", double(particles));
+  check(sizeRatio >= 1.0, "sizeRatio", "sizeRatio", "must be >= 1", sizeRatio);
+  check(gammaDotHat > 0.0, "gammaDotHat", "--gamma-dot-hat", "must be > 0", gammaDotHat);
+  check(etaHat >= 0.0, "etaHat", "--eta-hat", "must be >= 0", etaHat);
+  check(friction >= 0.0, "friction", "--friction", "must be >= 0", friction);
+  check(ktOverKn >= 0.0, "ktOverKn", "ktOverKn", "must be >= 0", ktOverKn);
+  check(hInner > 0.0, "hInner", "hInner", "must be > 0", hInner);
+  check(hOuter > hInner, "hOuter", "hOuter", "must exceed hInner", hOuter);
+  check(strain > 0.0, "strain", "--strain", "must be > 0", strain);
+  check(transientStrain >= 0.0 && transientStrain < strain, "transientStrain", "transientStrain",
+        "must lie in [0, strain)", transientStrain);
+  check(dtSafety > 0.0 && dtSafety <= 1.0, "dtSafety", "dtSafety", "must lie in (0, 1]", dtSafety);
+  check(sampleStrain > 0.0, "sampleStrain", "sampleStrain", "must be > 0", sampleStrain);
+  check(checkpointStrain >= 0.0, "checkpointStrain", "checkpointStrain", "must be >= 0", checkpointStrain);
+  check(snapshotStrain >= 0.0, "snapshotStrain", "snapshotStrain", "must be >= 0", snapshotStrain);
+  check(threads >= 0, "threads", "--threads", "must be >= 0", double(threads));
+}
+
+std::string RunConfig::fingerprint() const {
+  std::ostringstream s;
+  s.precision(17);
+  s << "phi=" << phi << " particles=" << particles << " sizeRatio=" << sizeRatio << " seed=" << seed
+    << " gammaDotHat=" << gammaDotHat << " etaHat=" << etaHat << " friction=" << friction
+    << " ktOverKn=" << ktOverKn << " lubrication=" << lubrication << " hInner=" << hInner
+    << " hOuter=" << hOuter << " dtSafety=" << dtSafety << " sampleStrain=" << sampleStrain
+    << " checkpointStrain=" << checkpointStrain;
+  return s.str();
+}
+
+}  // namespace demShear

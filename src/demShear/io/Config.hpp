@@ -1,0 +1,54 @@
+// Settings of a demShear run, read from a TOML file and/or flags, with
+// defaults and units declared once here. Every error names where the value
+// came from (file:line: table.key, or --flag) and what is allowed.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+namespace demShear {
+
+struct RunConfig {
+  // [system]
+  double phi = 0.56;               ///< solid volume fraction [-]
+  std::int64_t particles = 2000;   ///< number of spheres [-]
+  double sizeRatio = 1.4;          ///< large/small diameter [-]
+  std::int64_t seed = 1;           ///< initial positions [-]
+  // [flow]
+  double gammaDotHat = 1e-3;       ///< gammaDot d/sqrt(kn/(rho d)) [-]
+  double etaHat = 2.15e-3;         ///< etaF/sqrt(kn rho d) [-] (the paper's Fig. 2 value)
+  // [contact]
+  double friction = 1.0;           ///< Coulomb coefficient mu_p [-]
+  double ktOverKn = 2.0 / 7.0;     ///< tangential/normal stiffness [-]
+  // [lubrication]
+  bool lubrication = true;         ///< lubrication forces on/off
+  double hInner = 0.001;           ///< inner cut-off / d_ij [-]
+  double hOuter = 0.05;            ///< outer cut-off / d_ij [-]
+  // [run]
+  double strain = 5.0;             ///< total strain [-]
+  double transientStrain = 1.0;    ///< strain discarded before averaging [-]
+  double dtSafety = 0.1;           ///< time step safety factor (see Integrator.hpp) [-]
+  double sampleStrain = 0.005;     ///< strain between stress samples [-]
+  double checkpointStrain = 0.5;   ///< strain between checkpoints (0: none) [-]
+  double snapshotStrain = 0.0;     ///< strain between particle snapshots (0: final only) [-]
+  std::int64_t threads = 0;        ///< OpenMP threads (0: all) [-]
+  std::string output = "demShear-run";  ///< output folder
+
+  /// Where each value came from: "file:line: table.key" or "--flag"
+  std::map<std::string, std::string> source;
+
+  /// Read a TOML file; unknown tables or keys are errors.
+  void readToml(const std::string& path);
+  /// Check every value; throws ConfigError naming the source.
+  void validate() const;
+  /// Stable text of the settings that define the physics, for restarts
+  std::string fingerprint() const;
+};
+
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace demShear

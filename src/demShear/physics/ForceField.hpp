@@ -1,0 +1,64 @@
+// The pair-force loop: lubrication and contact over the neighbour list,
+// forces and torques on every particle, and the pair sums the stress and
+// fabric need. OpenMP over rows of the half list with per-thread force
+// buffers reduced in thread order: no races, no atomics, and results that
+// depend on the thread count only through the order of floating-point sums.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "../state/Box.hpp"
+#include "../state/NeighbourList.hpp"
+#include "../state/Particles.hpp"
+#include "PairForces.hpp"
+
+namespace demShear {
+
+using Mat3 = Eigen::Matrix3d;
+
+/// Pair sums of one force evaluation
+struct PairSums {
+  Mat3 contactVirial = Mat3::Zero();  ///< sum over pairs of r_ij F_ij^c
+  Mat3 fluidVirial = Mat3::Zero();    ///< sum over pairs of r_ij F_ij^l
+  Mat3 contactFabric = Mat3::Zero();  ///< sum of n n over pairs with h < 0
+  Mat3 lubFabric = Mat3::Zero();      ///< sum of n n over pairs with 0 < h <= hOuter d_ij
+  long contacts = 0;
+  long lubricated = 0;
+
+  PairSums& operator+=(const PairSums& o) {
+    contactVirial += o.contactVirial;
+    fluidVirial += o.fluidVirial;
+    contactFabric += o.contactFabric;
+    lubFabric += o.lubFabric;
+    contacts += o.contacts;
+    lubricated += o.lubricated;
+    return *this;
+  }
+};
+
+class ForceField {
+ public:
+  LubricationParams lubrication;
+  ContactParams contact;
+  bool withLubrication = true;
+
+  std::vector<double> fx, fy, fz, tx, ty, tz;  ///< totals per particle
+
+  /// Largest centre distance at which any pair interacts, for the list
+  double range(double maxRadius) const {
+    const double dmax = 2.0 * maxRadius;
+    return 2.0 * maxRadius + (withLubrication ? lubrication.hOuter * dmax / 2.0 : 0.0);
+  }
+
+  /// Evaluate all forces; advances the tangential springs by dt.
+  PairSums compute(const Particles& p, const LeesEdwardsBox& box, NeighbourList& list, double dt);
+
+ private:
+  template <bool Lub>
+  PairSums computeImpl(const Particles& p, const LeesEdwardsBox& box, NeighbourList& list,
+                       double dt);
+  std::vector<std::vector<double>> buffers_;  ///< per thread: 6 N
+};
+
+}  // namespace demShear

@@ -1,0 +1,127 @@
+// Pair forces of the lubrication-contact DEM (Ness & Sun, Section II).
+// Pure functions of plain structs: no allocation, no I/O.
+//
+// Geometry: n points from j to i, r = |r_i - r_j|, gap h = r - a_i - a_j,
+// d_ij = d_i d_j/(d_i + d_j) (for equal spheres the radius a).
+//
+// Relative velocity. The normal forces use (v_i - v_j).n. The tangential
+// forces (lubrication eq. 1b and the contact spring) use the relative
+// velocity of the two surfaces at the contact point,
+//     v_s = (v_i - v_j) - (a_i w_i + a_j w_j) x n,
+// projected on the tangent plane: the sliding of one surface over the other
+// is what a squeezed film and a frictional contact resist (Cundall & Strack;
+// the same choice as LAMMPS's lubricate and granular styles). Two spheres
+// rolling on each other without sliding then feel no tangential force, and
+// the force acting at the contact point gives both spheres the torque
+// -a n x F_t.
+//
+// Eq. 1b has ln(d_i/(2h)); with d_i it would differ for the two spheres of an
+// unequal pair and break Newton's third law. We use ln(d_ij/h), which is the
+// same for equal spheres (d_ij = d/2) and symmetric for unequal ones.
+//
+// Sign: eq. 1 gives the magnitude; the force on i opposes the relative
+// motion, F_i = -c (v_i - v_j).n n for the normal part.
+#pragma once
+
+#include <cmath>
+
+#include "../state/Box.hpp"
+
+namespace demShear {
+
+struct LubricationParams {
+  double etaF = 2.15e-3;  ///< fluid viscosity etaHat [kn^(1/2) rho^(1/2) d^(1/2)]
+  double hInner = 0.001;  ///< inner cut-off, in units of d_ij [-]
+  double hOuter = 0.05;   ///< outer cut-off, in units of d_ij [-]
+};
+
+struct ContactParams {
+  double kn = 1.0;              ///< normal stiffness [kn]
+  double kt = 2.0 / 7.0;        ///< tangential stiffness [kn] (2/7 kn, the usual DEM choice)
+  double friction = 1.0;        ///< Coulomb coefficient mu_p [-]
+};
+
+struct PairGeometry {
+  Vec3 n;         ///< unit vector from j to i
+  double r;       ///< centre distance [d]
+  double ai, aj;  ///< radii [d]
+  double h;       ///< surface gap r - ai - aj [d] (negative: overlap)
+  double dij;     ///< d_i d_j/(d_i + d_j) [d]
+};
+
+inline PairGeometry pairGeometry(const Vec3& rij, double ai, double aj) noexcept {
+  PairGeometry g;
+  g.r = rij.norm();
+  g.n = rij / g.r;
+  g.ai = ai;
+  g.aj = aj;
+  g.h = g.r - ai - aj;
+  g.dij = (2.0 * ai) * (2.0 * aj) / (2.0 * ai + 2.0 * aj);
+  return g;
+}
+
+/// Relative surface velocity at the contact point, tangential part
+inline Vec3 tangentialSurfaceVelocity(const PairGeometry& g, const Vec3& dv, const Vec3& wi,
+                                      const Vec3& wj) noexcept {
+  const Vec3 vs = dv - (g.ai * wi + g.aj * wj).cross(g.n);
+  return vs - vs.dot(g.n) * g.n;
+}
+
+struct PairForce {
+  Vec3 normal = Vec3::Zero();      ///< normal force on i
+  Vec3 tangential = Vec3::Zero();  ///< tangential force on i (acts at the contact point)
+  Vec3 force() const noexcept { return normal + tangential; }
+  /// torque on i and on j alike: -a n x F_t
+  Vec3 torqueI(const PairGeometry& g) const noexcept { return -g.ai * g.n.cross(tangential); }
+  Vec3 torqueJ(const PairGeometry& g) const noexcept { return -g.aj * g.n.cross(tangential); }
+};
+
+/// Does the lubrication force act at this gap? (h < hOuter d_ij; below the
+/// inner cut-off, including overlaps, it acts as if h = hInner d_ij)
+inline bool lubricationActs(const LubricationParams& p, const PairGeometry& g) noexcept {
+  return g.h < p.hOuter * g.dij;
+}
+
+/// Normal and tangential lubrication, eqs. 1a and 1b.
+inline PairForce lubrication(const LubricationParams& p, const PairGeometry& g, const Vec3& dv,
+                             const Vec3& vt) noexcept {
+  PairForce f;
+  const double h = std::fmax(g.h, p.hInner * g.dij);
+  const double cn = 1.5 * M_PI * p.etaF * g.dij * g.dij / h;
+  f.normal = -cn * dv.dot(g.n) * g.n;
+  const double di = 2.0 * g.ai, dj = 2.0 * g.aj, s = di + dj;
+  const double q = (di - dj) / s;
+  const double ct = 0.8 * M_PI * p.etaF * g.dij * (1.0 + g.dij / s + q * q) * std::log(g.dij / h);
+  f.tangential = -ct * vt;
+  return f;
+}
+
+/// Linear-spring contact with Coulomb friction, eqs. 2a and 2b, for h < 0.
+/// `history` is the tangential spring displacement u_t of this pair: rotated
+/// into the current tangent plane (magnitude kept), advanced by vt dt, and
+/// cut back to the Coulomb limit when the contact slides.
+inline PairForce contact(const ContactParams& p, const PairGeometry& g, const Vec3& vt, double dt,
+                         Vec3& history) noexcept {
+  PairForce f;
+  const double overlap = -g.h;
+  f.normal = p.kn * overlap * g.n;
+  // rotate the stored displacement into the tangent plane
+  const double len = history.norm();
+  if (len > 0.0) {
+    Vec3 u = history - history.dot(g.n) * g.n;
+    const double ul = u.norm();
+    history = ul > 0.0 ? Vec3(u * (len / ul)) : Vec3::Zero();
+  }
+  history += vt * dt;
+  Vec3 ft = -p.kt * history;
+  const double fmax = p.friction * f.normal.norm();
+  const double ftn = ft.norm();
+  if (ftn > fmax) {
+    ft *= fmax / ftn;
+    history = -ft / p.kt;
+  }
+  f.tangential = ft;
+  return f;
+}
+
+}  // namespace demShear

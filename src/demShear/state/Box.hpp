@@ -1,0 +1,70 @@
+// Periodic box under homogeneous simple shear with Lees-Edwards boundaries
+// (sliding images): flow x, gradient y, vorticity z. The image of the box
+// above (below) is displaced by +offset (-offset) in x and moves at +Ly
+// gammaDot (-Ly gammaDot). This is equivalent to the paper's box tilted with
+// the flow and flipped from strain +0.5 to -0.5: both describe the same
+// periodic lattice of images; offset = strain Ly mod Lx.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace demShear {
+
+using Vec3 = Eigen::Vector3d;
+
+struct LeesEdwardsBox {
+  Vec3 L{1.0, 1.0, 1.0};  ///< edge lengths [d]
+  double gammaDot = 0.0;  ///< shear rate [1/t0]
+  double strain = 0.0;    ///< accumulated strain gammaDot t [-]
+
+  double volume() const noexcept { return L.x() * L.y() * L.z(); }
+  /// x displacement of the image above, in [0, Lx)
+  double offset() const noexcept {
+    const double o = std::fmod(strain * L.y(), L.x());
+    return o < 0.0 ? o + L.x() : o;
+  }
+  /// Velocity of the image above relative to the box [d/t0]
+  double imageVelocity() const noexcept { return gammaDot * L.y(); }
+
+  /// Minimum-image separation r_i - r_j and the velocity to add to v_j to
+  /// get the velocity of the image of j that is nearest to i.
+  void minimumImage(const Vec3& ri, const Vec3& rj, Vec3& rij, double& dvx) const noexcept {
+    rij = ri - rj;
+    dvx = 0.0;
+    // y first: crossing the sheared boundary shifts x and vx
+    if (rij.y() > 0.5 * L.y()) {
+      rij.y() -= L.y();
+      rij.x() -= offset();
+      dvx = imageVelocity();  // j's image sits above: moves faster
+    } else if (rij.y() < -0.5 * L.y()) {
+      rij.y() += L.y();
+      rij.x() += offset();
+      dvx = -imageVelocity();
+    }
+    rij.x() -= L.x() * std::round(rij.x() / L.x());
+    rij.z() -= L.z() * std::round(rij.z() / L.z());
+  }
+
+  /// Map a particle back into the box; crossing y changes its x by the
+  /// offset and its vx by the image velocity.
+  void wrap(Vec3& r, double& vx) const noexcept {
+    if (r.y() >= L.y()) {
+      r.y() -= L.y();
+      r.x() -= offset();
+      vx -= imageVelocity();
+    } else if (r.y() < 0.0) {
+      r.y() += L.y();
+      r.x() += offset();
+      vx += imageVelocity();
+    }
+    r.x() -= L.x() * std::floor(r.x() / L.x());
+    r.z() -= L.z() * std::floor(r.z() / L.z());
+  }
+
+  /// Affine streaming velocity at height y, zero at the box centre
+  double streaming(double y) const noexcept { return gammaDot * (y - 0.5 * L.y()); }
+};
+
+}  // namespace demShear

@@ -1,0 +1,161 @@
+// Verlet half neighbour list built from a cell list, for the Lees-Edwards
+// box. Pairs (i, j > i) are stored row by row (CSR). Each pair carries its
+// tangential contact history, which survives rebuilds (looked up by the
+// particle ids) and is dropped when the pair leaves the list.
+//
+// Cells across the sheared boundary: the row above (below) the box is the
+// bottom (top) row displaced by +offset (-offset) in x, so the x range of
+// candidate cells there is shifted accordingly (4 cells instead of 3).
+//
+// Rebuild when 2 max|displacement| + |change of offset| reaches the skin:
+// no pair can then have come within the interaction range unseen.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "Box.hpp"
+#include "Particles.hpp"
+
+namespace demShear {
+
+class NeighbourList {
+ public:
+  std::vector<std::uint32_t> rowStart;  ///< pairs of i: [rowStart[i], rowStart[i+1])
+  std::vector<std::uint32_t> partner;   ///< j of each pair
+  std::vector<double> hx, hy, hz;       ///< tangential spring history of each pair
+
+  double cutoff = 0.0;  ///< largest interaction range a_i + a_j + hOuter d_ij [d]
+  double skin = 0.3;    ///< [d]
+  long builds = 0;
+
+  std::size_t pairs() const noexcept { return partner.size(); }
+
+  bool needsRebuild(const Particles& p, const LeesEdwardsBox& box) const {
+    if (rowStart.size() != p.size() + 1) return true;
+    double maxd2 = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      // displacement since the build, with the periodic wrap undone
+      double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i], dz = p.z[i] - z0_[i];
+      if (dy > 0.5 * box.L.y() || dy < -0.5 * box.L.y()) return true;  // crossed the sheared boundary
+      dx -= box.L.x() * std::round(dx / box.L.x());
+      dz -= box.L.z() * std::round(dz / box.L.z());
+      maxd2 = std::max(maxd2, dx * dx + dy * dy + dz * dz);
+    }
+    double doff = std::fabs(box.strain - strain0_) * box.L.y();
+    return 2.0 * std::sqrt(maxd2) + doff >= skin;
+  }
+
+  void build(const Particles& p, const LeesEdwardsBox& box) {
+    const std::size_t n = p.size();
+    const double range = cutoff + skin;
+    const int nx = std::max(1, int(box.L.x() / range));
+    const int ny = std::max(1, int(box.L.y() / range));
+    const int nz = std::max(1, int(box.L.z() / range));
+    const double cwx = box.L.x() / nx, cwy = box.L.y() / ny, cwz = box.L.z() / nz;
+
+    // bin particles (counting sort: deterministic order)
+    std::vector<int> cellOf(n);
+    std::vector<std::uint32_t> cellStart(std::size_t(nx) * ny * nz + 1, 0);
+    auto cellIndex = [&](int cx, int cy, int cz) { return (std::size_t(cz) * ny + cy) * nx + cx; };
+    for (std::size_t i = 0; i < n; ++i) {
+      const int cx = std::min(nx - 1, int(p.x[i] / cwx));
+      const int cy = std::min(ny - 1, int(p.y[i] / cwy));
+      const int cz = std::min(nz - 1, int(p.z[i] / cwz));
+      cellOf[i] = int(cellIndex(cx, cy, cz));
+      ++cellStart[cellOf[i] + 1];
+    }
+    for (std::size_t c = 0; c + 1 < cellStart.size(); ++c) cellStart[c + 1] += cellStart[c];
+    std::vector<std::uint32_t> cellItems(n), fill(cellStart.begin(), cellStart.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) cellItems[fill[cellOf[i]]++] = std::uint32_t(i);
+
+    // old pairs, to carry the contact history over
+    const std::vector<std::uint32_t> oldStart = rowStart, oldPartner = partner;
+    const std::vector<double> ohx = hx, ohy = hy, ohz = hz;
+    const bool haveOld = oldStart.size() == n + 1;
+
+    rowStart.assign(n + 1, 0);
+    partner.clear();
+    hx.clear();
+    hy.clear();
+    hz.clear();
+    const double offset = box.offset();
+    const double range2 = range * range;
+    std::vector<std::size_t> cells;
+    std::vector<std::uint32_t> row;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 ri = p.position(i);
+      const int cx = std::min(nx - 1, int(p.x[i] / cwx));
+      const int cy = std::min(ny - 1, int(p.y[i] / cwy));
+      const int cz = std::min(nz - 1, int(p.z[i] / cwz));
+      cells.clear();
+      for (int dy = -1; dy <= 1; ++dy) {
+        int yy = cy + dy;
+        double shift = 0.0;  // x displacement of that row's image
+        if (yy < 0) { yy += ny; shift = -offset; }
+        if (yy >= ny) { yy -= ny; shift = offset; }
+        // candidate x cells: images at x_j + shift within [x_i - cwx*1.x, ...]
+        const int lo = int(std::floor(((cx - 1) * cwx - shift) / cwx));
+        const int hi = int(std::floor(((cx + 2) * cwx - shift) / cwx - 1e-12));
+        for (int xx = lo; xx <= hi; ++xx) {
+          const int wx = ((xx % nx) + nx) % nx;
+          for (int dz = -1; dz <= 1; ++dz) {
+            const int wz = ((cz + dz) % nz + nz) % nz;
+            cells.push_back(cellIndex(wx, yy, wz));
+          }
+        }
+      }
+      std::sort(cells.begin(), cells.end());
+      cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+      row.clear();
+      for (std::size_t c : cells) {
+        for (std::uint32_t k = cellStart[c]; k < cellStart[c + 1]; ++k) {
+          const std::uint32_t j = cellItems[k];
+          if (j <= i) continue;
+          Vec3 rij;
+          double dvx;
+          box.minimumImage(ri, p.position(j), rij, dvx);
+          if (rij.squaredNorm() < range2) row.push_back(j);
+        }
+      }
+      std::sort(row.begin(), row.end());
+      for (std::uint32_t j : row) {
+        partner.push_back(j);
+        double h0 = 0.0, h1 = 0.0, h2 = 0.0;
+        if (haveOld) {
+          auto b = oldPartner.begin() + oldStart[i], e = oldPartner.begin() + oldStart[i + 1];
+          auto it = std::lower_bound(b, e, j);
+          if (it != e && *it == j) {
+            const std::size_t k = std::size_t(it - oldPartner.begin());
+            h0 = ohx[k];
+            h1 = ohy[k];
+            h2 = ohz[k];
+          }
+        }
+        hx.push_back(h0);
+        hy.push_back(h1);
+        hz.push_back(h2);
+      }
+      rowStart[i + 1] = std::uint32_t(partner.size());
+    }
+    markBuilt(p, box);
+    ++builds;
+  }
+
+  /// Take the current state as the reference of the rebuild criterion (a
+  /// list read back from a checkpoint was built at exactly this state)
+  void markBuilt(const Particles& p, const LeesEdwardsBox& box) {
+    x0_ = p.x;
+    y0_ = p.y;
+    z0_ = p.z;
+    strain0_ = box.strain;
+  }
+
+ private:
+  std::vector<double> x0_, y0_, z0_;
+  double strain0_ = 0.0;
+};
+
+}  // namespace demShear

@@ -1,0 +1,48 @@
+// Particle state, structure of arrays. Reduced units throughout demShear:
+// the small-particle diameter d, the density rho and the contact stiffness
+// kn are 1, so the time unit is t0 = sqrt(rho d^3/kn), the stress unit kn/d,
+// gammaDot is gammaDotHat and the fluid viscosity is etaHat.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "Box.hpp"
+
+namespace demShear {
+
+struct Particles {
+  std::vector<double> x, y, z;     ///< positions [d]
+  std::vector<double> vx, vy, vz;  ///< lab-frame velocities [d/t0]
+  std::vector<double> wx, wy, wz;  ///< angular velocities [1/t0]
+  std::vector<double> radius;      ///< [d]
+  std::vector<double> mass;        ///< rho pi d_i^3/6 [rho d^3]
+  std::vector<double> inertia;     ///< m_i d_i^2/10 [rho d^5]
+
+  std::size_t size() const noexcept { return x.size(); }
+
+  void resize(std::size_t n) {
+    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &radius, &mass, &inertia})
+      v->assign(n, 0.0);
+  }
+
+  Vec3 position(std::size_t i) const { return {x[i], y[i], z[i]}; }
+  Vec3 velocity(std::size_t i) const { return {vx[i], vy[i], vz[i]}; }
+  Vec3 spin(std::size_t i) const { return {wx[i], wy[i], wz[i]}; }
+
+  /// Set radius with density 1: mass and moment of inertia of a solid sphere
+  void setRadius(std::size_t i, double a) {
+    radius[i] = a;
+    const double d = 2.0 * a;
+    mass[i] = M_PI * d * d * d / 6.0;
+    inertia[i] = mass[i] * d * d / 10.0;
+  }
+
+  double solidVolume() const {
+    double v = 0.0;
+    for (double a : radius) v += 4.0 / 3.0 * M_PI * a * a * a;
+    return v;
+  }
+};
+
+}  // namespace demShear
