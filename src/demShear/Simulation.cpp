@@ -99,7 +99,7 @@ void Simulation::sample() {
   samples_.push_back(s);
 }
 
-void Simulation::run(bool progress) {
+void Simulation::run(bool progress, long stopAtStep) {
   fs::create_directories(cfg_.output);
   const long total = long(std::ceil(cfg_.strain / (box_.gammaDot * integ_.dt) - 1e-9));
   using clock = std::chrono::steady_clock;
@@ -118,6 +118,7 @@ void Simulation::run(bool progress) {
       std::snprintf(name, sizeof name, "/snapshot_%08ld.xyz", step_);
       writeSnapshot(cfg_.output + name);
     }
+    if (step_ == stopAtStep) return;
     if (progress) {
       const auto now = clock::now();
       if (std::chrono::duration<double>(now - last).count() > 2.0 || step_ == total) {

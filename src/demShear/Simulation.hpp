@@ -30,8 +30,10 @@ class Simulation {
   void initialise();
   /// Continue from a checkpoint written by a run with the same settings
   void restart(const std::string& checkpointPath);
-  /// Run to the configured strain; progress on stderr when `progress`
-  void run(bool progress);
+  /// Run to the configured strain; progress on stderr when `progress`.
+  /// stopAtStep >= 0 stops there without writing results, as a killed run
+  /// would (for tests of restarts).
+  void run(bool progress, long stopAtStep = -1);
   /// Write summary.json, timeseries.csv and the final snapshot
   void writeResults() const;
 

@@ -1,0 +1,17 @@
+add_executable(demShearTests PairForcesTest.cpp BoxTest.cpp SimulationTest.cpp)
+target_link_libraries(demShearTests PRIVATE demShearCore GTest::gtest_main)
+gtest_discover_tests(demShearTests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Bad input: a clear message and a non-zero exit
+set(ds $<TARGET_FILE:demShear>)
+function(bad_run name pattern)
+  add_test(NAME demShear.badInput.${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "${pattern}" ${ds} run --quiet ${ARGN})
+endfunction()
+bad_run(phiTooHigh "--phi must lie in \\(0, 0.74\\)" --phi 0.8)
+bad_run(tooFewParticles "--particles must be >= 2, got 1" --particles 1)
+bad_run(nonPositiveRate "--gamma-dot-hat must be > 0, got 0" --gamma-dot-hat 0)
+bad_run(negativeViscosity "--eta-hat must be >= 0, got -1" --eta-hat -1)
+bad_run(negativeFriction "--friction must be >= 0, got -1" --friction -1)
+bad_run(unknownKey "bad.toml:4: run.strian: unknown key" --config ${CMAKE_CURRENT_SOURCE_DIR}/inputs/bad.toml)
+bad_run(badValueInFile "negative.toml:2: contact.friction must be >= 0, got -1" --config ${CMAKE_CURRENT_SOURCE_DIR}/inputs/negative.toml)
+bad_run(notACheckpoint "--restart .*: not a demShear checkpoint" --restart ${CMAKE_CURRENT_SOURCE_DIR}/inputs/bad.toml)

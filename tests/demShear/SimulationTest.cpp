@@ -1,0 +1,182 @@
+// Stress, fabric, streaming, restarts and thread-count invariance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+#include "Simulation.hpp"
+#include "analysis/BlockAverage.hpp"
+#include "analysis/Stress.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+using namespace demShear;
+
+TEST(Stress, HandBuiltContactConfiguration) {
+  // two spheres overlapping by 0.02 along a known direction, at rest
+  Particles p;
+  p.resize(2);
+  p.setRadius(0, 0.5);
+  p.setRadius(1, 0.5);
+  LeesEdwardsBox box;
+  box.L = Vec3(20, 20, 20);
+  const Vec3 n = Vec3(1, 2, 2) / 3.0;
+  const double r = 0.98;
+  p.x[1] = 10; p.y[1] = 10; p.z[1] = 10;
+  p.x[0] = 10 + r * n.x(); p.y[0] = 10 + r * n.y(); p.z[0] = 10 + r * n.z();
+  NeighbourList list;
+  list.cutoff = 1.5;
+  list.build(p, box);
+  ForceField ff;
+  ff.lubrication.etaF = 0.1;  // no relative motion: no lubrication force
+  const PairSums s = ff.compute(p, box, list, 0.0);
+  const StressSample st = stressSample(s, p, box);
+  // sigma = -(1/V) r_ij F_ij with F_ij = kn * 0.02 * n
+  const Mat3 expected = -(r * n) * (0.02 * n).transpose() / 8000.0;
+  EXPECT_NEAR((st.contact - expected).norm(), 0.0, 1e-18);
+  EXPECT_NEAR(StressSample::pressure(st.contact), r * 0.02 / (3 * 8000.0), 1e-18);
+  EXPECT_NEAR(st.fluid.norm(), 0.0, 1e-18);
+  // fabric of one contact: n n - I/3
+  EXPECT_NEAR((fabric(s.contactFabric, s.contacts) - (n * n.transpose() - Mat3::Identity() / 3)).norm(),
+              0.0, 1e-15);
+  EXPECT_EQ(s.contacts, 1);
+  EXPECT_EQ(s.lubricated, 0);
+}
+
+TEST(Stress, KineticStressRemovesTheStreamingVelocity) {
+  Particles p;
+  p.resize(2);
+  p.setRadius(0, 0.5);
+  p.setRadius(1, 0.7);
+  LeesEdwardsBox box;
+  box.L = Vec3(10, 10, 10);
+  box.gammaDot = 0.2;
+  p.y[0] = 2.0;
+  p.y[1] = 9.0;
+  // streaming plus known fluctuations
+  p.vx[0] = box.streaming(2.0) + 0.01;
+  p.vy[0] = -0.02;
+  p.vx[1] = box.streaming(9.0);
+  p.vz[1] = 0.03;
+  const Mat3 k = kineticStress(p, box);
+  EXPECT_NEAR(k(0, 0), -p.mass[0] * 1e-4 / 1000.0, 1e-18);
+  EXPECT_NEAR(k(0, 1), -p.mass[0] * 0.01 * -0.02 / 1000.0, 1e-18);
+  EXPECT_NEAR(k(2, 2), -p.mass[1] * 9e-4 / 1000.0, 1e-18);
+}
+
+TEST(BlockAverage, SyntheticSeries) {
+  // independent samples: the block error matches sigma/sqrt(n)
+  std::mt19937_64 g(7);
+  std::normal_distribution<double> d(3.0, 0.5);
+  std::vector<double> x(100000);
+  for (double& v : x) v = d(g);
+  const MeanError m = blockAverage(x, 20);
+  EXPECT_NEAR(m.mean, 3.0, 5 * 0.5 / std::sqrt(1e5));
+  EXPECT_NEAR(m.error / (0.5 / std::sqrt(1e5)), 1.0, 0.5);
+  EXPECT_TRUE(std::isnan(blockAverage({1.0, 2.0}, 10).error));
+}
+
+namespace {
+
+RunConfig small(const std::string& out) {
+  RunConfig c;
+  c.particles = 300;
+  c.phi = 0.55;
+  c.gammaDotHat = 0.02;
+  c.etaHat = 2.15e-3;
+  c.strain = 0.1;
+  c.transientStrain = 0.0;
+  c.sampleStrain = 0.01;
+  c.checkpointStrain = 0.05;
+  c.output = (std::filesystem::temp_directory_path() / out).string();
+  return c;
+}
+
+}  // namespace
+
+TEST(Simulation, DiluteNonInteractingSystemStreamsAffinely) {
+  RunConfig c = small("demShearDilute");
+  c.phi = 0.01;
+  c.particles = 40;
+  Simulation sim(c);
+  sim.initialise();
+  // far apart: no forces, so every peculiar velocity stays zero while the
+  // particles cross the sheared boundaries
+  for (int k = 0; k < 20000; ++k) sim.step();
+  const Particles& p = sim.particles();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    worst = std::max(worst, std::fabs(p.vx[i] - sim.box().streaming(p.y[i])));
+    worst = std::max(worst, std::fabs(p.vy[i]) + std::fabs(p.vz[i]));
+  }
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_NEAR(sim.box().strain, 20000 * sim.timeStep() * c.gammaDotHat, 1e-12);
+}
+
+TEST(Simulation, RestartEqualsTheUninterruptedRun) {
+  const RunConfig a = small("demShearRestartA");
+  Simulation full(a);
+  full.initialise();
+  full.run(false);
+
+  // the same settings, killed right after the first checkpoint ...
+  const RunConfig b = small("demShearRestartB");
+  Simulation killed(b);
+  killed.initialise();
+  const long atCheckpoint = long(std::llround(b.checkpointStrain / (b.gammaDotHat * killed.timeStep())));
+  killed.run(false, atCheckpoint);
+  ASSERT_TRUE(std::filesystem::exists(b.output + "/checkpoint.bin"));
+  // ... and continued
+  Simulation resumed(b);
+  resumed.restart(b.output + "/checkpoint.bin");
+  EXPECT_EQ(resumed.steps(), atCheckpoint);
+  resumed.run(false);
+
+  ASSERT_EQ(full.samples().size(), resumed.samples().size());
+  for (std::size_t k = 0; k < full.samples().size(); ++k) {
+    EXPECT_EQ(full.samples()[k].stress.total(), resumed.samples()[k].stress.total()) << k;
+  }
+  EXPECT_EQ(full.particles().x, resumed.particles().x);
+  EXPECT_EQ(full.particles().vx, resumed.particles().vx);
+  EXPECT_FALSE(std::filesystem::exists(b.output + "/checkpoint.bin"));  // finished: removed
+  EXPECT_TRUE(std::filesystem::exists(b.output + "/summary.json"));
+}
+
+TEST(Simulation, RestartFromAnotherConfigurationIsRefused) {
+  RunConfig b = small("demShearRestartC");
+  Simulation killed(b);
+  killed.initialise();
+  killed.run(false, 1 + long(std::llround(b.checkpointStrain / (b.gammaDotHat * killed.timeStep()))));
+  RunConfig other = b;
+  other.phi = 0.5;
+  Simulation s(other);
+  EXPECT_THROW(s.restart(b.output + "/checkpoint.bin"), ConfigError);
+}
+
+#ifdef _OPENMP
+// Per-thread buffers reduced in thread order: the thread count changes only
+// the order of floating-point sums. Over a short run the states agree to
+// near round-off (a dense suspension is chaotic: longer runs drift apart).
+TEST(Simulation, ThreadCountChangesOnlyRoundOff) {
+  auto runWith = [](int threads) {
+    RunConfig c = small("demShearThreads");
+    c.threads = threads;
+    c.checkpointStrain = 0.0;
+    Simulation s(c);
+    s.initialise();
+    for (int k = 0; k < 100; ++k) s.step();
+    return s.particles();
+  };
+  const Particles one = runWith(1), two = runWith(2);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    worst = std::max(worst, std::fabs(one.x[i] - two.x[i]));
+    worst = std::max(worst, std::fabs(one.vx[i] - two.vx[i]));
+  }
+  EXPECT_LT(worst, 1e-12);
+  omp_set_num_threads(omp_get_num_procs());
+}
+#endif
