@@ -1,5 +1,7 @@
 #include "ForceField.hpp"
 
+#include <algorithm>
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -21,8 +23,20 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
   nThreads = omp_get_max_threads();
 #endif
   if (int(buffers_.size()) != nThreads) buffers_.assign(nThreads, {});
-  for (auto& b : buffers_) b.assign(6 * n, 0.0);
   std::vector<PairSums> sums(nThreads);
+  const double offset = box.offset();
+
+  // Rows split so that each thread gets the same number of pairs (rows of a
+  // half list shrink with i): balanced, and the same split every step, so
+  // each pair is always summed by the same thread in the same order.
+  std::vector<std::size_t> rowBegin(nThreads + 1, n);
+  const std::size_t nPairs = list.pairs();
+  for (int t = 0; t <= nThreads; ++t) {
+    const std::uint32_t target = std::uint32_t(nPairs * std::size_t(t) / std::size_t(nThreads));
+    rowBegin[t] = std::size_t(std::lower_bound(list.rowStart.begin(), list.rowStart.end() - 1, target) -
+                              list.rowStart.begin());
+  }
+  rowBegin[nThreads] = n;
 
 #pragma omp parallel num_threads(nThreads)
   {
@@ -30,18 +44,17 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
 #ifdef _OPENMP
     t = omp_get_thread_num();
 #endif
+    buffers_[t].assign(6 * n, 0.0);
     double* f = buffers_[t].data();  // fx | fy | fz | tx | ty | tz
-    PairSums& s = sums[t];
+    PairSums s;  // thread-local: no false sharing between the threads' sums
 
-#pragma omp for schedule(static)
-    for (long li = 0; li < long(n); ++li) {
-      const std::size_t i = std::size_t(li);
+    for (std::size_t i = rowBegin[t]; i < rowBegin[t + 1]; ++i) {
       const Vec3 ri = p.position(i), vi = p.velocity(i), wi = p.spin(i);
       for (std::uint32_t k = list.rowStart[i]; k < list.rowStart[i + 1]; ++k) {
         const std::size_t j = list.partner[k];
         Vec3 rij;
         double dvx;
-        box.minimumImage(ri, p.position(j), rij, dvx);
+        box.minimumImage(ri, p.position(j), rij, dvx, offset);
         const double reach = p.radius[i] + p.radius[j];
         const double r2 = rij.squaredNorm();
         const double dij = 4.0 * p.radius[i] * p.radius[j] / (2.0 * reach);
@@ -98,6 +111,7 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
         f[5 * n + j] += Tj.z();
       }
     }
+    sums[t] = s;
   }
 
   // reduce in thread order

@@ -28,23 +28,36 @@ struct LeesEdwardsBox {
   /// Velocity of the image above relative to the box [d/t0]
   double imageVelocity() const noexcept { return gammaDot * L.y(); }
 
-  /// Minimum-image separation r_i - r_j and the velocity to add to v_j to
-  /// get the velocity of the image of j that is nearest to i.
-  void minimumImage(const Vec3& ri, const Vec3& rj, Vec3& rij, double& dvx) const noexcept {
+  /// x - L round(x/L) for |x| < 2L, without a libm call (hot loops)
+  static double centred(double x, double L) noexcept {
+    if (x > 0.5 * L) x -= L;
+    if (x > 0.5 * L) x -= L;
+    if (x < -0.5 * L) x += L;
+    if (x < -0.5 * L) x += L;
+    return x;
+  }
+
+  /// Minimum-image separation r_i - r_j of two particles inside the box and
+  /// the velocity to add to v_j to get the velocity of the image of j that
+  /// is nearest to i. `off` is offset(), passed in by loops over pairs.
+  void minimumImage(const Vec3& ri, const Vec3& rj, Vec3& rij, double& dvx, double off) const noexcept {
     rij = ri - rj;
     dvx = 0.0;
     // y first: crossing the sheared boundary shifts x and vx
     if (rij.y() > 0.5 * L.y()) {
       rij.y() -= L.y();
-      rij.x() -= offset();
+      rij.x() -= off;
       dvx = imageVelocity();  // j's image sits above: moves faster
     } else if (rij.y() < -0.5 * L.y()) {
       rij.y() += L.y();
-      rij.x() += offset();
+      rij.x() += off;
       dvx = -imageVelocity();
     }
-    rij.x() -= L.x() * std::round(rij.x() / L.x());
-    rij.z() -= L.z() * std::round(rij.z() / L.z());
+    rij.x() = centred(rij.x(), L.x());
+    rij.z() = centred(rij.z(), L.z());
+  }
+  void minimumImage(const Vec3& ri, const Vec3& rj, Vec3& rij, double& dvx) const noexcept {
+    minimumImage(ri, rj, rij, dvx, offset());
   }
 
   /// Map a particle back into the box; crossing y changes its x by the

@@ -67,7 +67,7 @@ inline InitialState initialise(Particles& p, LeesEdwardsBox& box, std::size_t n,
           const std::size_t j = list.partner[k];
           Vec3 rij;
           double dvx;
-          box.minimumImage(p.position(i), p.position(j), rij, dvx);
+          box.minimumImage(p.position(i), p.position(j), rij, dvx, 0.0);
           const double r = rij.norm();
           const double ov = p.radius[i] + p.radius[j] - r;
           if (ov <= 0.0 || r == 0.0) continue;

@@ -40,8 +40,8 @@ class NeighbourList {
       // displacement since the build, with the periodic wrap undone
       double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i], dz = p.z[i] - z0_[i];
       if (dy > 0.5 * box.L.y() || dy < -0.5 * box.L.y()) return true;  // crossed the sheared boundary
-      dx -= box.L.x() * std::round(dx / box.L.x());
-      dz -= box.L.z() * std::round(dz / box.L.z());
+      dx = LeesEdwardsBox::centred(dx, box.L.x());
+      dz = LeesEdwardsBox::centred(dz, box.L.z());
       maxd2 = std::max(maxd2, dx * dx + dy * dy + dz * dz);
     }
     double doff = std::fabs(box.strain - strain0_) * box.L.y();
@@ -116,7 +116,7 @@ class NeighbourList {
           if (j <= i) continue;
           Vec3 rij;
           double dvx;
-          box.minimumImage(ri, p.position(j), rij, dvx);
+          box.minimumImage(ri, p.position(j), rij, dvx, offset);
           if (rij.squaredNorm() < range2) row.push_back(j);
         }
       }
