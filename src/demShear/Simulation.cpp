@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "analysis/BlockAverage.hpp"
+#include "analysis/Correlation.hpp"
 #include "io/Files.hpp"
 #include "state/Initialise.hpp"
 
@@ -106,9 +107,21 @@ void Simulation::run(bool progress, long stopAtStep) {
   const auto t0 = clock::now();
   auto last = t0;
   const long step0 = step_;
+  // correlation window: the mean flow moves a particle by 0.5 d on average,
+  // gammaDot t <|y - Ly/2|> = gammaDot t Ly/4 = 0.5
+  const long window = std::min(total, long(std::ceil(2.0 / (box_.gammaDot * box_.L.y() * integ_.dt))));
   while (step_ < total) {
     step();
     if (step_ % sampleEvery_ == 0) sample();
+    if (step_ > total - window) {
+      vbar_.resize(3 * p_.size(), 0.0);
+      for (std::size_t i = 0; i < p_.size(); ++i) {
+        vbar_[3 * i] += p_.vx[i] - box_.streaming(p_.y[i]);
+        vbar_[3 * i + 1] += p_.vy[i];
+        vbar_[3 * i + 2] += p_.vz[i];
+      }
+      ++vbarSamples_;
+    }
     if (checkpointEvery_ > 0 && step_ % checkpointEvery_ == 0 && step_ < total) {
       list_.build(p_, box_);  // same list in a restarted run as here
       writeCheckpoint(cfg_.output + "/checkpoint.bin");
@@ -225,7 +238,18 @@ void Simulation::writeResults() const {
   j["IV"] = eta * g / pT.mean;
   j["II"] = g / std::sqrt(pT.mean);
   j["fabricA12"] = {{"contact", me(aC)}, {"lubrication", me(aL)}};
-  j["correlationLength"] = nullptr;  // not computed yet (issue 5)
+  j["correlationLength"] = nullptr;
+  if (vbarSamples_ > 0) {
+    std::vector<double> v = vbar_;
+    for (double& x : v) x /= double(vbarSamples_);
+    const Correlation corr = velocityCorrelation(p_, box_, v);
+    const double xi = correlationLength(corr.r, corr.c);
+    if (std::isfinite(xi)) j["correlationLength"] = xi;
+    writeAtomically(cfg_.output + "/correlation.csv", [&](std::ostream& o) {
+      o << "r,C,pairs\n";
+      for (std::size_t b = 0; b < corr.r.size(); ++b) o << corr.r[b] << "," << corr.c[b] << "," << corr.n[b] << "\n";
+    });
+  }
   writeAtomically(cfg_.output + "/summary.json", [&](std::ostream& o) { o << j.dump(2) << "\n"; });
   writeSnapshot(cfg_.output + "/final.xyz");
 }
@@ -297,6 +321,8 @@ void Simulation::writeCheckpoint(const std::string& path) const {
         put(o, lastSums_);
         put(o, std::uint64_t(samples_.size()));
         for (const Sample& s : samples_) put(o, s);
+        putVec(o, vbar_);
+        put(o, vbarSamples_);
       },
       true);
 }
@@ -341,6 +367,8 @@ void Simulation::restart(const std::string& path) {
     get(in, ns);
     samples_.resize(ns);
     for (Sample& s : samples_) get(in, s);
+    getVec(in, vbar_);
+    get(in, vbarSamples_);
   } catch (const ConfigError&) {
     throw;
   } catch (const std::exception& e) {

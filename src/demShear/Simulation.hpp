@@ -69,6 +69,8 @@ class Simulation {
   long sampleEvery_ = 1;
   long checkpointEvery_ = 0;
   long snapshotEvery_ = 0;
+  std::vector<double> vbar_;  ///< summed peculiar velocities over the correlation window
+  long vbarSamples_ = 0;
 };
 
 }  // namespace demShear

@@ -7,6 +7,8 @@
 
 #include "Simulation.hpp"
 #include "analysis/BlockAverage.hpp"
+#include "analysis/Correlation.hpp"
+#include "state/Initialise.hpp"
 #include "analysis/Stress.hpp"
 
 #ifdef _OPENMP
@@ -180,3 +182,44 @@ TEST(Simulation, ThreadCountChangesOnlyRoundOff) {
   omp_set_num_threads(omp_get_num_procs());
 }
 #endif
+
+TEST(Correlation, ExponentialFitRecoversTheLength) {
+  std::vector<double> r, c;
+  for (int b = 0; b < 30; ++b) {
+    r.push_back(0.125 + 0.25 * b);
+    c.push_back(3.0 * std::exp(-r.back() / 1.7));
+  }
+  EXPECT_NEAR(correlationLength(r, c), 1.7, 1e-12);
+  // noise past the decay: the fit stops at the first non-positive bin
+  c[20] = -1e-3;
+  EXPECT_NEAR(correlationLength(r, c), 1.7, 1e-12);
+  // no decay: no length
+  std::vector<double> flat(30, 1.0);
+  EXPECT_TRUE(std::isnan(correlationLength(r, flat)));
+}
+
+TEST(Correlation, UniformMotionIsFullyCorrelated) {
+  // every particle with the same velocity: c(r) = |v|^2 in every bin
+  Particles p;
+  p.resize(50);
+  LeesEdwardsBox box;
+  box.L = Vec3(10, 10, 10);
+  std::mt19937_64 g(3);
+  std::vector<double> v(150);
+  for (std::size_t i = 0; i < 50; ++i) {
+    p.x[i] = 10 * uniform01(g);
+    p.y[i] = 10 * uniform01(g);
+    p.z[i] = 10 * uniform01(g);
+    v[3 * i] = 0.3;
+    v[3 * i + 1] = -0.4;
+  }
+  const Correlation corr = velocityCorrelation(p, box, v, 0.5);
+  long pairs = 0;
+  for (std::size_t b = 0; b < corr.r.size(); ++b) {
+    if (corr.n[b] > 0) {
+      EXPECT_NEAR(corr.c[b], 0.25, 1e-15);
+    }
+    pairs += corr.n[b];
+  }
+  EXPECT_GT(pairs, 100);
+}
