@@ -1,6 +1,7 @@
 add_executable(demShearTests PairForcesTest.cpp BoxTest.cpp SimulationTest.cpp)
 target_link_libraries(demShearTests PRIVATE demShearCore GTest::gtest_main)
-gtest_discover_tests(demShearTests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# ctest runs tests side by side: one OpenMP thread each unless a test sets more
+gtest_discover_tests(demShearTests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
 
 # Bad input: a clear message and a non-zero exit
 set(ds $<TARGET_FILE:demShear>)
