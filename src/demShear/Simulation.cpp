@@ -84,7 +84,9 @@ void Simulation::step() {
   integ_.kick(p_, ff_);
   integ_.drift(p_, box_);
   if (list_.needsRebuild(p_, box_)) list_.build(p_, box_);
-  lastSums_ = ff_.compute(p_, box_, list_, integ_.dt);
+  // stress and fabric sums only on the steps that are sampled
+  const bool sampled = (step_ + 1) % sampleEvery_ == 0;
+  lastSums_ = ff_.compute(p_, box_, list_, integ_.dt, sampled);
   integ_.kick(p_, ff_);
   ++step_;
 }

@@ -9,12 +9,16 @@
 namespace demShear {
 
 PairSums ForceField::compute(const Particles& p, const LeesEdwardsBox& box, NeighbourList& list,
-                             double dt) {
-  return withLubrication ? computeImpl<true>(p, box, list, dt)
-                         : computeImpl<false>(p, box, list, dt);
+                             double dt, bool withSums) {
+  // runtime flags become template parameters: no branches in the pair loop
+  if (withLubrication)
+    return withSums ? computeImpl<true, true>(p, box, list, dt)
+                    : computeImpl<true, false>(p, box, list, dt);
+  return withSums ? computeImpl<false, true>(p, box, list, dt)
+                  : computeImpl<false, false>(p, box, list, dt);
 }
 
-template <bool Lub>
+template <bool Lub, bool Sums>
 PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
                                  NeighbourList& list, double dt) {
   const std::size_t n = p.size();
@@ -79,9 +83,11 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
           F += fc;
           Ti += c.torqueI(g);
           Tj += c.torqueJ(g);
-          s.contactVirial += rij * fc.transpose();
-          s.contactFabric += g.n * g.n.transpose();
-          ++s.contacts;
+          if (Sums) {
+            s.contactVirial += rij * fc.transpose();
+            s.contactFabric += g.n * g.n.transpose();
+            ++s.contacts;
+          }
         } else {
           list.hx[k] = list.hy[k] = list.hz[k] = 0.0;
         }
@@ -91,10 +97,12 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
           F += fl;
           Ti += l.torqueI(g);
           Tj += l.torqueJ(g);
-          s.fluidVirial += rij * fl.transpose();
-          if (g.h > 0.0) {
-            s.lubFabric += g.n * g.n.transpose();
-            ++s.lubricated;
+          if (Sums) {
+            s.fluidVirial += rij * fl.transpose();
+            if (g.h > 0.0) {
+              s.lubFabric += g.n * g.n.transpose();
+              ++s.lubricated;
+            }
           }
         }
         f[i] += F.x();
@@ -130,9 +138,13 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
   return total;
 }
 
-template PairSums ForceField::computeImpl<true>(const Particles&, const LeesEdwardsBox&,
-                                                NeighbourList&, double);
-template PairSums ForceField::computeImpl<false>(const Particles&, const LeesEdwardsBox&,
-                                                 NeighbourList&, double);
+template PairSums ForceField::computeImpl<true, true>(const Particles&, const LeesEdwardsBox&,
+                                                      NeighbourList&, double);
+template PairSums ForceField::computeImpl<true, false>(const Particles&, const LeesEdwardsBox&,
+                                                       NeighbourList&, double);
+template PairSums ForceField::computeImpl<false, true>(const Particles&, const LeesEdwardsBox&,
+                                                       NeighbourList&, double);
+template PairSums ForceField::computeImpl<false, false>(const Particles&, const LeesEdwardsBox&,
+                                                        NeighbourList&, double);
 
 }  // namespace demShear

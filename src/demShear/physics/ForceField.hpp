@@ -51,11 +51,14 @@ class ForceField {
     return 2.0 * maxRadius + (withLubrication ? lubrication.hOuter * dmax / 2.0 : 0.0);
   }
 
-  /// Evaluate all forces; advances the tangential springs by dt.
-  PairSums compute(const Particles& p, const LeesEdwardsBox& box, NeighbourList& list, double dt);
+  /// Evaluate all forces; advances the tangential springs by dt. The pair
+  /// sums (virial, fabric) are accumulated only when `withSums` (on the
+  /// steps that are sampled): they are zero otherwise.
+  PairSums compute(const Particles& p, const LeesEdwardsBox& box, NeighbourList& list, double dt,
+                   bool withSums = true);
 
  private:
-  template <bool Lub>
+  template <bool Lub, bool Sums>
   PairSums computeImpl(const Particles& p, const LeesEdwardsBox& box, NeighbourList& list,
                        double dt);
   std::vector<std::vector<double>> buffers_;  ///< per thread: 6 N
