@@ -21,3 +21,6 @@ endif()
 
 # Tutorials (coarse, through their Allrun)
 add_subdirectory(tutorials)
+
+# The foundation: bin/prepare's messages in bad environments
+add_subdirectory(foundation)

@@ -32,8 +32,20 @@ inline std::vector<double> foamNumbers(const std::string& text) {
   const bool nonuniform = t.find("nonuniform") != std::string::npos;
   size_t pos = 0;
   if (nonuniform) {
+    const size_t afterType = t.find("List<") == std::string::npos ? 0 : t.find('>') + 1;
+    const size_t brace = t.find('{', afterType);
+    const size_t paren = t.find('(', afterType);
+    if (brace != std::string::npos && (paren == std::string::npos || brace < paren)) {
+      // "N{value}": a list of N equal entries
+      const long n = std::stol(t.substr(afterType, brace - afterType));
+      std::vector<double> one = foamNumbers("uniform " + t.substr(brace + 1, t.find('}', brace) - brace - 1));
+      std::vector<double> v;
+      for (long k = 0; k < n; ++k) v.insert(v.end(), one.begin(), one.end());
+      return v;
+    }
     // skip "nonuniform List<type> N" up to the opening parenthesis
-    pos = t.find('(', t.find("List<") == std::string::npos ? 0 : t.find('>'));
+    pos = paren;
+    if (pos == std::string::npos) throw std::runtime_error("cannot read field values: " + t.substr(0, 80));
   } else {
     pos = t.find("uniform");
     pos = (pos == std::string::npos) ? 0 : pos + 7;

@@ -31,7 +31,7 @@ using namespace suspension;
 namespace {
 
 struct Comparison {
-  std::string foamY, foamU, foamTau, csv;
+  std::string foamY, foamU, foamTau, foamNu, csv;
   double tolU = -1.0, tolTau = -1.0;
   int radialComponent = -1;  // for Taylor-Couette: positions are (x, y)
 };
@@ -128,6 +128,7 @@ int main(int argc, char** argv) {
     s->add_option("--foam-y", cmp.foamY, "OpenFOAM cell centres (foamDictionary -value of C)");
     s->add_option("--foam-u", cmp.foamU, "OpenFOAM velocity (foamDictionary -value of U)");
     s->add_option("--foam-tau", cmp.foamTau, "OpenFOAM wall shear stress on the wall patch");
+    s->add_option("--foam-nu", cmp.foamNu, "couette: OpenFOAM's nu field, for solvers without wallShearStress; tau = rho nu U/H");
     s->add_option("--csv", cmp.csv, "write position, OpenFOAM and semi-analytic velocity");
     s->add_option("--tol-u", cmp.tolU, "fail above this relative L2 velocity error");
     s->add_option("--tol-tau", cmp.tolTau, "fail above this wall shear stress error");
@@ -171,6 +172,17 @@ int main(int argc, char** argv) {
       std::printf("couette: phi %.4g, shear stress %.6g Pa (yield stress %.6g Pa)\n", phi, tau,
                   law.yieldStress(phi));
       describe(law, phi, gd, "everywhere");
+      if (!cmp.foamNu.empty()) {
+        // uniform stress: tau = rho nu gammaDot in every cell
+        const std::vector<double> nu = foamNumbers(readText(cmp.foamNu));
+        double worst = 0.0;
+        for (double v : nu) worst = std::max(worst, std::fabs(rho * v * gd - tau) / tau);
+        std::printf("shear stress rho nu U/H: worst relative error %.3e over %zu cells\n", worst, nu.size());
+        if (cmp.tolTau >= 0 && !(worst <= cmp.tolTau)) {
+          std::printf("FAIL: shear stress error %.3e above tolerance %.3e\n", worst, cmp.tolTau);
+          return 1;
+        }
+      }
       return compare(cmp, [&](double y) { return gd * y; }, tau, rho, "y", 0);
     }
     if (tc->parsed()) {

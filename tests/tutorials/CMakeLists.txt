@@ -14,3 +14,7 @@ add_test(NAME tutorials.planarCouette COMMAND ${run} planarCouette -cells 10 -to
 # the 1% aim.
 add_test(NAME tutorials.TaylorCouette.viscous COMMAND ${run} TaylorCouette viscous -cells 40 -tol-u 3e-3 -tol-tau 5e-2)
 add_test(NAME tutorials.TaylorCouette.shearBand COMMAND ${run} TaylorCouette shearBand -cells 80 -tol-u 2e-2 -tol-tau 2e-2)
+# The model in Debian's transient solvers, planar Couette viscous and
+# quasistatic, run to steady state
+add_test(NAME solvers.pimpleFoam COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runOtherSolver pimpleFoam)
+add_test(NAME solvers.nonNewtonianIcoFoam COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runOtherSolver nonNewtonianIcoFoam)
