@@ -99,6 +99,11 @@ void Simulation::sample() {
   s.fabricLub = fabric(lastSums_.lubFabric, lastSums_.lubricated);
   s.contacts = lastSums_.contacts;
   s.lubricated = lastSums_.lubricated;
+  for (int b = 0; b < kAngleBins; ++b) {
+    s.contactByAngle[b] = lastSums_.contactByAngle[b];
+    s.lubByAngle[b] = lastSums_.lubByAngle[b];
+    s.relVelByAngle[b] = lastSums_.relVelByAngle[b];
+  }
   samples_.push_back(s);
 }
 
@@ -253,6 +258,25 @@ void Simulation::writeResults() const {
     });
   }
   writeAtomically(cfg_.output + "/summary.json", [&](std::ostream& o) { o << j.dump(2) << "\n"; });
+  // Fig. 4: steady-state distributions by direction, each scaled by its maximum
+  double cb[kAngleBins] = {}, lb[kAngleBins] = {}, vb[kAngleBins] = {};
+  for (const Sample* s : steady)
+    for (int b = 0; b < kAngleBins; ++b) {
+      cb[b] += s->contactByAngle[b];
+      lb[b] += s->lubByAngle[b];
+      vb[b] += s->relVelByAngle[b];
+    }
+  auto maxOf = [](const double* a) {
+    double m = 0.0;
+    for (int b = 0; b < kAngleBins; ++b) m = std::max(m, a[b]);
+    return m > 0.0 ? m : 1.0;
+  };
+  const double mc = maxOf(cb), ml = maxOf(lb), mv = maxOf(vb);
+  writeAtomically(cfg_.output + "/radial.csv", [&](std::ostream& o) {
+    o << "angle_deg,contact_force,lubrication_force,relative_velocity\n";
+    for (int b = 0; b < kAngleBins; ++b)
+      o << (b + 0.5) * 180.0 / kAngleBins << "," << cb[b] / mc << "," << lb[b] / ml << "," << vb[b] / mv << "\n";
+  });
   writeSnapshot(cfg_.output + "/final.xyz");
 }
 

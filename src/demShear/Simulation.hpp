@@ -20,6 +20,7 @@ struct Sample {
   StressSample stress;
   Mat3 fabricContact, fabricLub;
   long contacts, lubricated;
+  double contactByAngle[kAngleBins], lubByAngle[kAngleBins], relVelByAngle[kAngleBins];
 };
 
 class Simulation {

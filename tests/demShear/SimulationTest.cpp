@@ -223,3 +223,13 @@ TEST(Correlation, UniformMotionIsFullyCorrelated) {
   }
   EXPECT_GT(pairs, 100);
 }
+
+TEST(RadialDistribution, AnglesFoldIntoHalfACircle) {
+  EXPECT_EQ(angleBin(1.0, 0.0), 0);
+  EXPECT_EQ(angleBin(0.0, 1.0), kAngleBins / 2);
+  // n and -n are the same pair direction: 225 deg folds onto 45 deg
+  EXPECT_EQ(angleBin(-1.0, -1.0), angleBin(1.0, 1.0));
+  EXPECT_EQ(angleBin(1.0, 1.0), kAngleBins / 4);
+  // the compressive axis of u = gammaDot y x is at 135 deg
+  EXPECT_EQ(angleBin(-1.0, 1.0), 3 * kAngleBins / 4);
+}

@@ -87,6 +87,7 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
             s.contactVirial += rij * fc.transpose();
             s.contactFabric += g.n * g.n.transpose();
             ++s.contacts;
+            s.contactByAngle[angleBin(g.n.x(), g.n.y())] += fc.norm();
           }
         } else {
           list.hx[k] = list.hy[k] = list.hz[k] = 0.0;
@@ -99,11 +100,17 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
           Tj += l.torqueJ(g);
           if (Sums) {
             s.fluidVirial += rij * fl.transpose();
+            s.lubByAngle[angleBin(g.n.x(), g.n.y())] += fl.norm();
             if (g.h > 0.0) {
               s.lubFabric += g.n * g.n.transpose();
               ++s.lubricated;
             }
           }
+        }
+        if (Sums && (g.h < 0.0 || (Lub && lubricationActs(lubrication, g)))) {
+          // peculiar relative velocity: the streaming difference is gammaDot r_ij.y
+          const double wx = dv.x() - box.gammaDot * rij.y(), wy = dv.y();
+          s.relVelByAngle[angleBin(wx, wy)] += std::hypot(wx, wy);
         }
         f[i] += F.x();
         f[n + i] += F.y();

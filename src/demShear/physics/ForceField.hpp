@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <vector>
 
 #include "../state/Box.hpp"
@@ -17,6 +18,17 @@ namespace demShear {
 
 using Mat3 = Eigen::Matrix3d;
 
+/// Angular bins of the xy-plane distributions (Fig. 4): the angle of the
+/// pair direction n (or of the relative velocity) folded into [0, pi)
+constexpr int kAngleBins = 36;
+
+inline int angleBin(double x, double y) noexcept {
+  double a = std::atan2(y, x);
+  if (a < 0.0) a += M_PI;
+  int b = int(a / M_PI * kAngleBins);
+  return b >= kAngleBins ? kAngleBins - 1 : b;
+}
+
 /// Pair sums of one force evaluation
 struct PairSums {
   Mat3 contactVirial = Mat3::Zero();  ///< sum over pairs of r_ij F_ij^c
@@ -25,8 +37,18 @@ struct PairSums {
   Mat3 lubFabric = Mat3::Zero();      ///< sum of n n over pairs with 0 < h <= hOuter d_ij
   long contacts = 0;
   long lubricated = 0;
+  // Fig. 4: force magnitudes by direction of n in the xy plane, and the
+  // peculiar relative velocity of interacting pairs by its own direction
+  double contactByAngle[kAngleBins] = {};
+  double lubByAngle[kAngleBins] = {};
+  double relVelByAngle[kAngleBins] = {};
 
   PairSums& operator+=(const PairSums& o) {
+    for (int b = 0; b < kAngleBins; ++b) {
+      contactByAngle[b] += o.contactByAngle[b];
+      lubByAngle[b] += o.lubByAngle[b];
+      relVelByAngle[b] += o.relVelByAngle[b];
+    }
     contactVirial += o.contactVirial;
     fluidVirial += o.fluidVirial;
     contactFabric += o.contactFabric;
