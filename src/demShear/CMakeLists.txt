@@ -8,6 +8,8 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 # Everything but main, so that the tests link the same code
 add_library(demShearCore STATIC
   Simulation.cpp
+  Sweep.cpp
+  analysis/Fit.cpp
   physics/ForceField.cpp
   io/Config.cpp)
 target_include_directories(demShearCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

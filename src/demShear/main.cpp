@@ -8,10 +8,17 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
 #include "Simulation.hpp"
+#include "Sweep.hpp"
+#include "analysis/Fit.hpp"
+#include "io/CoefficientsFile.hpp"
+
+#include <map>
+#include <sstream>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -68,6 +75,29 @@ int main(int argc, char** argv) {
   bench->add_option("--steps", benchSteps, "timed steps per case (default 2000)");
   bench->add_option("--particles", benchN, "particles (default 2000)");
 
+  std::string sweepFile;
+  CLI::App* sweep = app.add_subcommand("sweep", "run a grid of state points from a TOML file, write OUTPUT/flowcurve.csv (resumable)");
+  sweep->add_option("file", sweepFile, "sweep settings ([sweep] phi, gammaDotHat, etaHat, seeds, output, jobs + run tables)")
+      ->required()->check(CLI::ExistingFile);
+
+  std::string table, startFile, outFile = "nessSunCoeffs", fitList;
+  CLI::App* fit = app.add_subcommand("fit", "least-squares fit of chosen law coefficients to a flow-curve table");
+  fit->add_option("--table", table, "flowcurve.csv of demShear sweep")->required()->check(CLI::ExistingFile);
+  fit->add_option("--fit", fitList, "comma-separated coefficients to vary, e.g. alphaHardC,alphaHardF,phiC")->required();
+  fit->add_option("--start", startFile, "coefficient file with the starting and held values (default: Table I)");
+  fit->add_option("--output", outFile, "OpenFOAM coefficient file to write (and FILE.json); default nessSunCoeffs");
+
+  std::string coeffFile;
+  double tolerance = 0.25;
+  CLI::App* verify = app.add_subcommand("verify", "compare a coefficient file with a flow-curve table; exit 1 above tolerance");
+  verify->add_option("--coeffs", coeffFile, "coefficient file (demShear fit output)")->required()->check(CLI::ExistingFile);
+  verify->add_option("--table", table, "flowcurve.csv")->required()->check(CLI::ExistingFile);
+  verify->add_option("--tolerance", tolerance, "largest allowed |model/DEM - 1| of sigma and P (default 0.25)");
+
+  CLI::App* curve = app.add_subcommand("curve", "the law's flow curves at the table's (phi, etaHat), as CSV blocks for plotting");
+  curve->add_option("--coeffs", coeffFile, "coefficient file")->required()->check(CLI::ExistingFile);
+  curve->add_option("--table", table, "flowcurve.csv: which phi, etaHat and rate range")->required()->check(CLI::ExistingFile);
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -107,6 +137,79 @@ int main(int argc, char** argv) {
                      merged.lubrication ? "lubricated" : "dry");
       sim.run(!quiet);
       std::printf("%s/summary.json\n", merged.output.c_str());
+      return 0;
+    }
+    if (sweep->parsed()) {
+      SweepConfig sc;
+      sc.readToml(sweepFile);
+      std::printf("%s\n", runSweep(sc, true).c_str());
+      return 0;
+    }
+    if (fit->parsed()) {
+      const std::vector<FlowPoint> data = readFlowCurve(table);
+      std::vector<std::string> names;
+      std::stringstream ss(fitList);
+      for (std::string n; std::getline(ss, n, ',');)
+        if (!n.empty()) names.push_back(n);
+      suspension::NessSunCoefficients start;
+      if (!startFile.empty()) start = readCoefficients(startFile);
+      for (const auto& n : names) coefficientRef(start, n);  // unknown names stop here
+      const FitResult r = fitLaw(data, start, names);
+      std::printf("demShear fit: %zu points, %zu coefficients, %d iterations, %s, rms log residual %.4f\n",
+                  data.size(), names.size(), r.iterations, r.converged ? "converged" : "NOT converged", r.rms);
+      std::map<std::string, double> fitted;
+      for (std::size_t k = 0; k < names.size(); ++k) {
+        std::printf("  %-12s %12.6g +- %.3g\n", names[k].c_str(), r.values[k], r.errors[k]);
+        fitted[names[k]] = r.errors[k];
+      }
+      std::printf("  %-8s %-10s %-10s %12s %12s\n", "phi", "gammaHat", "etaHat", "ln(s/sDEM)", "ln(P/PDEM)");
+      for (std::size_t k = 0; k < data.size(); ++k)
+        std::printf("  %-8.4g %-10.3g %-10.3g %12.4f %12.4f\n", data[k].phi, data[k].gammaDotHat,
+                    data[k].etaHat, r.residualSigma[k], r.residualP[k]);
+      writeCoefficients(outFile, r.coeffs, fitted, "fitted by demShear fit to " + table);
+      std::printf("%s\n%s.json\n", outFile.c_str(), outFile.c_str());
+      return r.converged ? 0 : 1;
+    }
+    if (verify->parsed()) {
+      const std::vector<FlowPoint> data = readFlowCurve(table);
+      const suspension::NessSunCoefficients c = readCoefficients(coeffFile);
+      double worst = 0.0;
+      std::map<std::string, double> byRegime;
+      std::printf("  %-8s %-10s %-10s %-13s %10s %10s\n", "phi", "gammaHat", "etaHat", "regime", "sigma err", "P err");
+      for (const FlowPoint& p : data) {
+        const auto s = suspension::evaluateNessSun(c, p.phi, p.gammaDotHat, p.etaHat);
+        const double es = s.sigmaHat / p.sigma - 1.0, ep = s.PHat / p.P - 1.0;
+        const double e = std::max(std::fabs(es), std::fabs(ep));
+        worst = std::max(worst, e);
+        double& r = byRegime[suspension::name(s.regime)];
+        r = std::max(r, e);
+        std::printf("  %-8.4g %-10.3g %-10.3g %-13s %+10.3f %+10.3f%s\n", p.phi, p.gammaDotHat, p.etaHat,
+                    suspension::name(s.regime), es, ep, e > tolerance ? "  <- above tolerance" : "");
+      }
+      for (const auto& [reg, e] : byRegime) std::printf("  regime %-13s largest error %.3f\n", reg.c_str(), e);
+      std::printf("demShear verify: largest error %.3f, tolerance %.3f: %s\n", worst, tolerance,
+                  worst <= tolerance ? "PASS" : "FAIL");
+      return worst <= tolerance ? 0 : 1;
+    }
+    if (curve->parsed()) {
+      const std::vector<FlowPoint> data = readFlowCurve(table);
+      const suspension::NessSunCoefficients c = readCoefficients(coeffFile);
+      std::map<std::pair<double, double>, std::pair<double, double>> range;  // (phi, eta) -> rates
+      for (const FlowPoint& p : data) {
+        auto it = range.find({p.phi, p.etaHat});
+        if (it == range.end()) range[{p.phi, p.etaHat}] = {p.gammaDotHat, p.gammaDotHat};
+        else it->second = {std::min(it->second.first, p.gammaDotHat), std::max(it->second.second, p.gammaDotHat)};
+      }
+      std::printf("phi,gammaDotHat,sigmaXYHat,PHat,etaHat\n");
+      for (const auto& [key, r] : range) {
+        const double lo = r.first / 3.0, hi = r.second * 3.0;
+        for (int k = 0; k <= 60; ++k) {
+          const double g = lo * std::pow(hi / lo, k / 60.0);
+          const auto s = suspension::evaluateNessSun(c, key.first, g, key.second);
+          std::printf("%g,%.6g,%.6g,%.6g,%g\n", key.first, g, s.sigmaHat, s.PHat, key.second);
+        }
+        std::printf("\n");
+      }
       return 0;
     }
     if (bench->parsed()) {

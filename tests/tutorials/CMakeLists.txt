@@ -18,3 +18,6 @@ add_test(NAME tutorials.TaylorCouette.shearBand COMMAND ${run} TaylorCouette she
 # quasistatic, run to steady state
 add_test(NAME solvers.pimpleFoam COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runOtherSolver pimpleFoam)
 add_test(NAME solvers.nonNewtonianIcoFoam COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runOtherSolver nonNewtonianIcoFoam)
+# The calibration loop in reduced form: sweep (2 points), fit, coefficient
+# file, verify, and the channel case that #includes the file
+add_test(NAME tutorials.demShear.calibration COMMAND ${run} demShear -reduced)

@@ -15,7 +15,7 @@ std::string where(const toml::node& n, const std::string& path, const std::strin
 
 }  // namespace
 
-void RunConfig::readToml(const std::string& path) {
+void RunConfig::readToml(const std::string& path, const std::vector<std::string>& otherTables) {
   toml::table t;
   try {
     t = toml::parse_file(path);
@@ -56,6 +56,9 @@ void RunConfig::readToml(const std::string& path) {
 
   for (const auto& [tname, tnode] : t) {
     const std::string table(tname.str());
+    bool other = false;
+    for (const auto& o : otherTables) other = other || o == table;
+    if (other) continue;
     const toml::table* sub = tnode.as_table();
     bool knownTable = false;
     for (const Key& k : keys) knownTable = knownTable || table == k.table;

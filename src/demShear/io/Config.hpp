@@ -7,6 +7,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace demShear {
 
@@ -39,8 +40,9 @@ struct RunConfig {
   /// Where each value came from: "file:line: table.key" or "--flag"
   std::map<std::string, std::string> source;
 
-  /// Read a TOML file; unknown tables or keys are errors.
-  void readToml(const std::string& path);
+  /// Read a TOML file; unknown tables or keys are errors, except the
+  /// tables named in `otherTables` (read by someone else, e.g. [sweep]).
+  void readToml(const std::string& path, const std::vector<std::string>& otherTables = {});
   /// Check every value; throws ConfigError naming the source.
   void validate() const;
   /// Stable text of the settings that define the physics, for restarts

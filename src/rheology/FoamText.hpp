@@ -1,4 +1,5 @@
-// Minimal readers for what the tutorials hand to suspensionProfiles: the
+// Minimal readers of OpenFOAM text, plain C++: what the tutorials hand to
+// suspensionProfiles and the coefficient files demShear fit writes: the
 // text that `foamDictionary -value` prints for a field entry ("uniform
 // (1 2 3)", "nonuniform List<vector> 2((1 2 3)(4 5 6))", scalar lists
 // likewise) and the flat "key value;" entries of an expanded coefficients

@@ -1,0 +1,208 @@
+#include "Sweep.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+#include <toml++/toml.h>
+
+#include "Simulation.hpp"
+#include "io/Files.hpp"
+
+namespace demShear {
+
+namespace fs = std::filesystem;
+
+void SweepConfig::readToml(const std::string& path) {
+  base.readToml(path, {"sweep"});
+  toml::table t;
+  try {
+    t = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(path + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+  }
+  const toml::table* s = t["sweep"].as_table();
+  if (!s) throw ConfigError(path + ": no [sweep] table (phi, gammaDotHat, etaHat, seeds, output, jobs)");
+  auto where = [&](const toml::node& n, const std::string& key) {
+    return path + ":" + std::to_string(n.source().begin.line) + ": sweep." + key;
+  };
+  auto numbers = [&](const std::string& key, std::vector<double>& out, bool required) {
+    const toml::node* n = s->get(key);
+    if (!n) {
+      if (required) throw ConfigError(path + ": sweep." + key + " is missing (a list of numbers)");
+      return;
+    }
+    const toml::array* a = n->as_array();
+    if (!a || a->empty()) throw ConfigError(where(*n, key) + ": must be a non-empty list of numbers");
+    out.clear();
+    for (const auto& e : *a) {
+      auto v = e.value<double>();
+      if (!v) throw ConfigError(where(e, key) + ": must be a number");
+      out.push_back(*v);
+    }
+  };
+  for (const auto& [k, n] : *s) {
+    const std::string key(k.str());
+    if (key != "phi" && key != "gammaDotHat" && key != "etaHat" && key != "seeds" && key != "output" &&
+        key != "jobs")
+      throw ConfigError(where(n, key) + ": unknown key (allowed in [sweep]: phi, gammaDotHat, etaHat, seeds, output, jobs)");
+  }
+  numbers("phi", phi, true);
+  numbers("gammaDotHat", gammaDotHat, true);
+  etaHat = {base.etaHat};
+  numbers("etaHat", etaHat, false);
+  std::vector<double> sd;
+  numbers("seeds", sd, false);
+  if (!sd.empty()) {
+    seeds.clear();
+    for (double v : sd) seeds.push_back(std::int64_t(v));
+  }
+  if (auto o = (*s)["output"].value<std::string>()) output = *o;
+  if (auto j = (*s)["jobs"].value<std::int64_t>()) jobs = *j;
+  // every point must be valid on its own
+  for (double p : phi)
+    for (double g : gammaDotHat)
+      for (double e : etaHat) {
+        RunConfig c = base;
+        c.phi = p;
+        c.gammaDotHat = g;
+        c.etaHat = e;
+        c.source["phi"] = c.source["gammaDotHat"] = c.source["etaHat"] = path + ": [sweep] point";
+        c.validate();
+      }
+}
+
+namespace {
+
+std::string pointName(double phi, double g, double eta, std::int64_t seed) {
+  char b[160];
+  std::snprintf(b, sizeof b, "phi%.4g_g%.4g_eta%.4g_seed%lld", phi, g, eta, static_cast<long long>(seed));
+  return b;
+}
+
+}  // namespace
+
+std::string runSweep(const SweepConfig& s, bool progress) {
+  struct Point {
+    double phi, g, eta;
+    std::int64_t seed;
+    std::string dir;
+  };
+  std::vector<Point> points;
+  for (double p : s.phi)
+    for (double g : s.gammaDotHat)
+      for (double e : s.etaHat)
+        for (std::int64_t seed : s.seeds)
+          points.push_back({p, g, e, seed, s.output + "/points/" + pointName(p, g, e, seed)});
+  fs::create_directories(s.output + "/points");
+
+  unsigned jobs = s.jobs > 0 ? unsigned(s.jobs) : std::max(1u, std::thread::hardware_concurrency());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex printMutex;
+  std::vector<std::string> errors;
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t k = next++;
+      if (k >= points.size()) return;
+      const Point& pt = points[k];
+      try {
+        if (!fs::exists(pt.dir + "/summary.json")) {
+          RunConfig c = s.base;
+          c.phi = pt.phi;
+          c.gammaDotHat = pt.g;
+          c.etaHat = pt.eta;
+          c.seed = pt.seed;
+          c.threads = 1;
+          c.output = pt.dir;
+          Simulation sim(c);
+          if (fs::exists(pt.dir + "/checkpoint.bin"))
+            sim.restart(pt.dir + "/checkpoint.bin");
+          else
+            sim.initialise();
+          sim.run(false);
+        }
+        const std::size_t n = ++done;
+        if (progress) {
+          std::lock_guard<std::mutex> lock(printMutex);
+          std::fprintf(stderr, "sweep: %zu/%zu points done (%s)\n", n, points.size(), pt.dir.c_str());
+        }
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(printMutex);
+        errors.push_back(pt.dir + ": " + e.what());
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < jobs; ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (!errors.empty()) {
+    std::string all;
+    for (const auto& e : errors) all += "\n  " + e;
+    throw std::runtime_error("sweep: points failed:" + all);
+  }
+
+  // gather: mean over seeds; error from the seeds' scatter and their own
+  // block errors, whichever is larger
+  struct Acc {
+    std::vector<nlohmann::json> runs;
+  };
+  std::map<std::tuple<double, double, double>, Acc> groups;
+  for (const Point& pt : points) {
+    std::ifstream in(pt.dir + "/summary.json");
+    nlohmann::json j;
+    in >> j;
+    groups[{pt.phi, pt.g, pt.eta}].runs.push_back(j);
+  }
+  const std::string table = s.output + "/flowcurve.csv";
+  writeAtomically(table, [&](std::ostream& o) {
+    o.precision(10);
+    o << "phi,gammaDotHat,etaHat,St,seeds,sigmaXY,sigmaXY_err,sigmaXY_contact,sigmaXY_fluid,"
+         "sigmaXY_kinetic,P,P_err,P_contact,P_fluid,P_kinetic,mu,etaS,fabricA12_contact,"
+         "fabricA12_lubrication,correlationLength\n";
+    for (const auto& [key, acc] : groups) {
+      const auto& [phi, g, eta] = key;
+      const double n = double(acc.runs.size());
+      auto mean = [&](auto get) {
+        double m = 0;
+        for (const auto& j : acc.runs) m += get(j);
+        return m / n;
+      };
+      auto err = [&](auto get, auto getErr) {
+        const double m = mean(get);
+        double var = 0, own = 0;
+        for (const auto& j : acc.runs) {
+          var += (get(j) - m) * (get(j) - m);
+          const double e = getErr(j);
+          own += std::isfinite(e) ? e * e : 0.0;
+        }
+        const double scatter = n > 1 ? std::sqrt(var / (n - 1) / n) : 0.0;
+        return std::max(scatter, std::sqrt(own) / n);
+      };
+      auto val = [](const nlohmann::json& v) { return v.is_null() ? std::nan("") : v.get<double>(); };
+      auto f = [&](const char* a, const char* b) {
+        return [=](const nlohmann::json& j) { return val(j[a][b]["mean"]); };
+      };
+      auto fe = [&](const char* a, const char* b) {
+        return [=](const nlohmann::json& j) { return val(j[a][b]["error"]); };
+      };
+      const double sT = mean(f("sigmaXYHat", "total")), pT = mean(f("PHat", "total"));
+      o << phi << "," << g << "," << eta << "," << (eta > 0 ? g / eta : std::nan("")) << "," << n << ","
+        << sT << "," << err(f("sigmaXYHat", "total"), fe("sigmaXYHat", "total")) << ","
+        << mean(f("sigmaXYHat", "contact")) << "," << mean(f("sigmaXYHat", "fluid")) << ","
+        << mean(f("sigmaXYHat", "kinetic")) << "," << pT << "," << err(f("PHat", "total"), fe("PHat", "total"))
+        << "," << mean(f("PHat", "contact")) << "," << mean(f("PHat", "fluid")) << ","
+        << mean(f("PHat", "kinetic")) << "," << sT / pT << "," << (eta > 0 ? sT / (eta * g) : std::nan(""))
+        << "," << mean(f("fabricA12", "contact")) << "," << mean(f("fabricA12", "lubrication")) << ","
+        << mean([&](const nlohmann::json& j) { return val(j["correlationLength"]); }) << "\n";
+    }
+  });
+  return table;
+}
+
+}  // namespace demShear

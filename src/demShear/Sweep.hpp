@@ -1,0 +1,42 @@
+// demShear sweep: a grid of state points (phi x gammaDotHat x etaHat x
+// seeds), run concurrently on the cores, resumable, and gathered into one
+// flow-curve table. demShear fit and verify read that table.
+//
+// Sweep file (TOML): a [sweep] table plus the usual [system] [flow]
+// [contact] [lubrication] [run] tables, which apply to every point:
+//
+//   [sweep]
+//   phi = [0.50, 0.55, 0.60]
+//   gammaDotHat = [1e-3, 1e-2]
+//   etaHat = [2.15e-3]
+//   seeds = [1, 2]
+//   output = "sweep"     # folder: points/<point>/ and flowcurve.csv
+//   jobs = 0             # points at a time (0: one per core)
+//
+// Resuming: a point whose summary.json exists is skipped; a point with a
+// checkpoint continues from it. A killed sweep loses at most the points in
+// progress since their last checkpoint.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "io/Config.hpp"
+
+namespace demShear {
+
+struct SweepConfig {
+  std::vector<double> phi, gammaDotHat, etaHat;
+  std::vector<std::int64_t> seeds{1};
+  std::string output = "sweep";
+  std::int64_t jobs = 0;
+  RunConfig base;  ///< settings shared by every point
+
+  void readToml(const std::string& path);
+};
+
+/// Run the missing points and write output/flowcurve.csv; returns the path
+std::string runSweep(const SweepConfig& s, bool progress);
+
+}  // namespace demShear

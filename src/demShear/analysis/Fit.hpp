@@ -1,0 +1,48 @@
+// Least-squares fit of the Ness & Sun law to a flow-curve table, and the
+// point-by-point verification of a coefficient set against one.
+//
+// Residuals are in log space, r = ln(model) - ln(DEM), for the shear stress
+// and the pressure of every state point (both constrain the law: P the
+// branches of eqs. 6-8, sigma/P the stress ratio of eq. 9). The chosen
+// subset of coefficients is found by Levenberg-Marquardt with a
+// finite-difference Jacobian (Eigen for the linear algebra); the others stay
+// at their given values. Prefactors (alpha*, mu*) are fitted as logarithms,
+// so they stay positive, as the OpenFOAM model requires. Uncertainties: the square roots of the diagonal of
+// s^2 (J^T J)^-1 with s^2 = RSS/(m - p).
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "NessSunLaw.hpp"
+
+namespace demShear {
+
+/// One row of a flow-curve table (dimensionless, demShear's units)
+struct FlowPoint {
+  double phi, gammaDotHat, etaHat;
+  double sigma, sigmaErr, P, PErr;
+  double fluidShare;  ///< sigma_fluid/sigma of the DEM
+};
+
+std::vector<FlowPoint> readFlowCurve(const std::string& csvPath);
+
+/// Names of the coefficients a fit may vary
+const std::vector<std::string>& fittableCoefficients();
+double& coefficientRef(suspension::NessSunCoefficients& c, const std::string& name);
+
+struct FitResult {
+  suspension::NessSunCoefficients coeffs;
+  std::vector<std::string> names;
+  std::vector<double> values, errors;
+  std::vector<double> residualSigma, residualP;  ///< per point, log space
+  double rms = 0.0;
+  int iterations = 0;
+  bool converged = false;
+};
+
+FitResult fitLaw(const std::vector<FlowPoint>& data, const suspension::NessSunCoefficients& start,
+                 const std::vector<std::string>& names, int maxIterations = 200);
+
+}  // namespace demShear
