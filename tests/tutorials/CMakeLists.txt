@@ -9,9 +9,8 @@ add_test(NAME tutorials.channel.parallel COMMAND ${run} channel inertial -cells 
 # sigma_xy(phi, U/H) of the law, computed by OpenFOAM's wallShearStress
 add_test(NAME tutorials.planarCouette COMMAND ${run} planarCouette -cells 10 -tol-u 1e-10 -tol-tau 1e-5)
 # Taylor-Couette: the wall shear stress from OpenFOAM's wallShearStress on the
-# curved rotating wall is ~4% off in the viscous variant at every mesh tried
-# (an open point, see README); the tolerance below records that, it is not
-# the 1% aim.
+# curved rotating wall converges only at first order in the viscous variant
+# (4% at 40 cells, below 1% from 320 cells, see README), hence 5% here.
 add_test(NAME tutorials.TaylorCouette.viscous COMMAND ${run} TaylorCouette viscous -cells 40 -tol-u 3e-3 -tol-tau 5e-2)
 add_test(NAME tutorials.TaylorCouette.shearBand COMMAND ${run} TaylorCouette shearBand -cells 80 -tol-u 2e-2 -tol-tau 2e-2)
 # The model in Debian's transient solvers, planar Couette viscous and
