@@ -55,10 +55,10 @@ namespace viscosityModels
 
 //- The BoyerGuazzelliPouliquen law and its parameters, for phiLaw
 struct BoyerGuazzelliPouliquenLaw
+:
+    public phiLawBase<suspension::BoyerGuazzelliPouliquenParams, &suspension::boyerGuazzelliPouliquen>
 {
     static const char* const typeName;
-
-    suspension::BoyerGuazzelliPouliquenParams p;
 
     template<class Getter>
     void read(const Getter& get)
@@ -68,16 +68,6 @@ struct BoyerGuazzelliPouliquenLaw
         p.mu1 = get("mu1", 0, VGREAT, false, false, p.mu1);
         p.mu2 = get("mu2", p.mu1, VGREAT, false, false, p.mu2);
         p.J0 = get("J0", 0, VGREAT, true, false, p.J0);
-    }
-
-    scalar phiMax() const
-    {
-        return p.phiMax;
-    }
-
-    scalar relativeViscosity(const scalar phi) const
-    {
-        return suspension::boyerGuazzelliPouliquen(p, phi);
     }
 };
 

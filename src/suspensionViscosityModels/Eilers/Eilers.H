@@ -52,10 +52,10 @@ namespace viscosityModels
 
 //- The Eilers law and its parameters, for phiLaw
 struct EilersLaw
+:
+    public phiLawBase<suspension::EilersParams, &suspension::eilers>
 {
     static const char* const typeName;
-
-    suspension::EilersParams p;
 
     template<class Getter>
     void read(const Getter& get)
@@ -63,16 +63,6 @@ struct EilersLaw
         p = decltype(p)();  // keys left out on a re-read go back to defaults
         p.phiMax = get("phiMax", 0, 1, true, true, p.phiMax);
         p.B = get("B", 0, VGREAT, false, false, p.B);
-    }
-
-    scalar phiMax() const
-    {
-        return p.phiMax;
-    }
-
-    scalar relativeViscosity(const scalar phi) const
-    {
-        return suspension::eilers(p, phi);
     }
 };
 

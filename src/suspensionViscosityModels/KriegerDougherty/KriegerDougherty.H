@@ -52,10 +52,10 @@ namespace viscosityModels
 
 //- The KriegerDougherty law and its parameters, for phiLaw
 struct KriegerDoughertyLaw
+:
+    public phiLawBase<suspension::KriegerDoughertyParams, &suspension::krieger>
 {
     static const char* const typeName;
-
-    suspension::KriegerDoughertyParams p;
 
     template<class Getter>
     void read(const Getter& get)
@@ -63,16 +63,6 @@ struct KriegerDoughertyLaw
         p = decltype(p)();  // keys left out on a re-read go back to defaults
         p.phiMax = get("phiMax", 0, 1, true, true, p.phiMax);
         p.intrinsicViscosity = get("intrinsicViscosity", 0, VGREAT, true, false, p.intrinsicViscosity);
-    }
-
-    scalar phiMax() const
-    {
-        return p.phiMax;
-    }
-
-    scalar relativeViscosity(const scalar phi) const
-    {
-        return suspension::krieger(p, phi);
     }
 };
 

@@ -52,26 +52,16 @@ namespace viscosityModels
 
 //- The MaronPierce law and its parameters, for phiLaw
 struct MaronPierceLaw
+:
+    public phiLawBase<suspension::MaronPierceParams, &suspension::maronPierce>
 {
     static const char* const typeName;
-
-    suspension::MaronPierceParams p;
 
     template<class Getter>
     void read(const Getter& get)
     {
         p = decltype(p)();  // keys left out on a re-read go back to defaults
         p.phiMax = get("phiMax", 0, 1, true, true, p.phiMax);
-    }
-
-    scalar phiMax() const
-    {
-        return p.phiMax;
-    }
-
-    scalar relativeViscosity(const scalar phi) const
-    {
-        return suspension::maronPierce(p, phi);
     }
 };
 

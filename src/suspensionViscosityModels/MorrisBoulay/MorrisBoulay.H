@@ -53,10 +53,10 @@ namespace viscosityModels
 
 //- The MorrisBoulay law and its parameters, for phiLaw
 struct MorrisBoulayLaw
+:
+    public phiLawBase<suspension::MorrisBoulayParams, &suspension::morrisBoulay>
 {
     static const char* const typeName;
-
-    suspension::MorrisBoulayParams p;
 
     template<class Getter>
     void read(const Getter& get)
@@ -64,16 +64,6 @@ struct MorrisBoulayLaw
         p = decltype(p)();  // keys left out on a re-read go back to defaults
         p.phiMax = get("phiMax", 0, 1, true, true, p.phiMax);
         p.Ks = get("Ks", 0, VGREAT, false, false, p.Ks);
-    }
-
-    scalar phiMax() const
-    {
-        return p.phiMax;
-    }
-
-    scalar relativeViscosity(const scalar phi) const
-    {
-        return suspension::morrisBoulay(p, phi);
     }
 };
 

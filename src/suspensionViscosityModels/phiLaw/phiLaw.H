@@ -51,6 +51,26 @@ namespace Foam
 namespace viscosityModels
 {
 
+//- What every classic law shares: its parameter struct and the function of
+//- ClassicLaws.hpp that evaluates it. A model's law struct derives from this
+//- and adds its typeName and read().
+template<class Params, double (*RelativeViscosity)(const Params&, double)>
+struct phiLawBase
+{
+    Params p;
+
+    scalar phiMax() const
+    {
+        return p.phiMax;
+    }
+
+    scalar relativeViscosity(const scalar phi) const
+    {
+        return RelativeViscosity(p, phi);
+    }
+};
+
+
 /*---------------------------------------------------------------------------*\
                            Class phiLaw Declaration
 \*---------------------------------------------------------------------------*/

@@ -74,6 +74,21 @@ scalar get(const dictionary& d, const word& key, scalar deflt)
     return v;
 }
 
+//- nu = nuFluid eta_r(phi) of a classic law, and its phiMax
+template<class Params>
+std::function<scalar(scalar, scalar)> classicLaw
+(
+    const Params& p,
+    double (*etaR)(const Params&, double),
+    const scalar nuF,
+    scalar& phiLimit
+)
+{
+    phiLimit = p.phiMax;
+    return [p, etaR, nuF](scalar phi, scalar) { return nuF*etaR(p, phi); };
+}
+
+
 //- The expected nu(phi, gammaDot) for the model named in the dictionary,
 //- from the plain C++ law; also returns the law's time scale (1 for
 //- rate-independent laws) so that rates can be given as gammaDotHat
@@ -140,43 +155,27 @@ std::function<scalar(scalar, scalar)> expectedNu
         suspension::KriegerDoughertyParams p;
         p.phiMax = get(c, "phiMax", p.phiMax);
         p.intrinsicViscosity = get(c, "intrinsicViscosity", p.intrinsicViscosity);
-        phiLimit = p.phiMax;
-        return [p, nuF](scalar phi, scalar)
-        {
-            return nuF*suspension::krieger(p, phi);
-        };
+        return classicLaw(p, &suspension::krieger, nuF, phiLimit);
     }
     if (model == "MaronPierce")
     {
         suspension::MaronPierceParams p;
         p.phiMax = get(c, "phiMax", p.phiMax);
-        phiLimit = p.phiMax;
-        return [p, nuF](scalar phi, scalar)
-        {
-            return nuF*suspension::maronPierce(p, phi);
-        };
+        return classicLaw(p, &suspension::maronPierce, nuF, phiLimit);
     }
     if (model == "Eilers")
     {
         suspension::EilersParams p;
         p.phiMax = get(c, "phiMax", p.phiMax);
         p.B = get(c, "B", p.B);
-        phiLimit = p.phiMax;
-        return [p, nuF](scalar phi, scalar)
-        {
-            return nuF*suspension::eilers(p, phi);
-        };
+        return classicLaw(p, &suspension::eilers, nuF, phiLimit);
     }
     if (model == "MorrisBoulay")
     {
         suspension::MorrisBoulayParams p;
         p.phiMax = get(c, "phiMax", p.phiMax);
         p.Ks = get(c, "Ks", p.Ks);
-        phiLimit = p.phiMax;
-        return [p, nuF](scalar phi, scalar)
-        {
-            return nuF*suspension::morrisBoulay(p, phi);
-        };
+        return classicLaw(p, &suspension::morrisBoulay, nuF, phiLimit);
     }
     if (model == "BoyerGuazzelliPouliquen")
     {
@@ -185,11 +184,7 @@ std::function<scalar(scalar, scalar)> expectedNu
         p.mu1 = get(c, "mu1", p.mu1);
         p.mu2 = get(c, "mu2", p.mu2);
         p.J0 = get(c, "J0", p.J0);
-        phiLimit = p.phiMax;
-        return [p, nuF](scalar phi, scalar)
-        {
-            return nuF*suspension::boyerGuazzelliPouliquen(p, phi);
-        };
+        return classicLaw(p, &suspension::boyerGuazzelliPouliquen, nuF, phiLimit);
     }
     // Unknown model: OpenFOAM's run-time selection reports it
     return [](scalar, scalar) { return scalar(0); };
