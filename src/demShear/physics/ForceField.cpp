@@ -64,7 +64,8 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
         const double dij = 4.0 * p.radius[i] * p.radius[j] / (2.0 * reach);
         const double rmax = Lub ? reach + lubrication.hOuter * dij : reach;
         if (r2 >= rmax * rmax) {
-          list.hx[k] = list.hy[k] = list.hz[k] = 0.0;  // separated: history dropped
+          if (list.hx[k] != 0.0 || list.hy[k] != 0.0 || list.hz[k] != 0.0)
+            list.hx[k] = list.hy[k] = list.hz[k] = 0.0;  // separated: history dropped
           continue;
         }
         const PairGeometry g = pairGeometry(rij, p.radius[i], p.radius[j]);
@@ -89,8 +90,8 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
             ++s.contacts;
             s.contactByAngle[angleBin(g.n.x(), g.n.y())] += fc.norm();
           }
-        } else {
-          list.hx[k] = list.hy[k] = list.hz[k] = 0.0;
+        } else if (list.hx[k] != 0.0 || list.hy[k] != 0.0 || list.hz[k] != 0.0) {
+          list.hx[k] = list.hy[k] = list.hz[k] = 0.0;  // out of contact: history dropped
         }
         if (Lub && lubricationActs(lubrication, g)) {
           const PairForce l = demShear::lubrication(lubrication, g, dv, vt);
