@@ -200,15 +200,31 @@ int main(int argc, char** argv) {
         if (it == range.end()) range[{p.phi, p.etaHat}] = {p.gammaDotHat, p.gammaDotHat};
         else it->second = {std::min(it->second.first, p.gammaDotHat), std::max(it->second.second, p.gammaDotHat)};
       }
-      std::printf("phi,gammaDotHat,sigmaXYHat,PHat,etaHat\n");
+      // blocks (one per phi, etaHat) for Fig. 2a/2b/3a-style plots, then a
+      // block of mu(K) (Fig. 8) and one of P against |phi - phiC| at the
+      // lowest rate (Fig. 7)
+      std::printf("phi,gammaDotHat,sigmaXYHat,PHat,etaHat,St,etaS,fluidShare,mu,K,absPhiMinusPhiC\n");
+      auto row = [&](double phi, double g, double eta) {
+        const auto s = suspension::evaluateNessSun(c, phi, g, eta);
+        std::printf("%g,%.6g,%.6g,%.6g,%g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", phi, g, s.sigmaHat, s.PHat, eta,
+                    s.St, eta > 0 ? s.sigmaHat / (eta * g) : 0.0, s.fluidFraction(), s.mu, s.K,
+                    std::fabs(phi - c.phiC));
+      };
+      double gMin = 1e300, eta0 = 0.0;
       for (const auto& [key, r] : range) {
         const double lo = r.first / 3.0, hi = r.second * 3.0;
-        for (int k = 0; k <= 60; ++k) {
-          const double g = lo * std::pow(hi / lo, k / 60.0);
-          const auto s = suspension::evaluateNessSun(c, key.first, g, key.second);
-          std::printf("%g,%.6g,%.6g,%.6g,%g\n", key.first, g, s.sigmaHat, s.PHat, key.second);
-        }
+        if (r.first < gMin) { gMin = r.first; eta0 = key.second; }
+        for (int k = 0; k <= 60; ++k) row(key.first, lo * std::pow(hi / lo, k / 60.0), key.second);
         std::printf("\n");
+      }
+      for (int k = 0; k <= 60; ++k) {  // mu(K) alone: K from 1e-4 to 10
+        const double K = 1e-4 * std::pow(1e5, k / 60.0);
+        std::printf(",,,,,,,,%.6g,%.6g,\n", suspension::stressRatio(c.stressRatio, K).mu, K);
+      }
+      std::printf("\n");
+      for (int k = 0; k <= 60; ++k) {  // P at the lowest rate, across phiC
+        const double phi = c.phiC - 0.15 + 0.25 * k / 60.0;
+        if (std::fabs(phi - c.phiC) > 1e-4) row(phi, gMin, eta0);
       }
       return 0;
     }
