@@ -43,3 +43,7 @@ bad_input(solidFractionNamedPhi "phiField cannot be 'phi'" NessSun
           "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, phiField phi,")
 bad_input(badAboveMaxPackingMode "aboveMaxPacking clip in .*EilersCoeffs" Eilers
           "nuFluid 1e-6, aboveMaxPacking clip,")
+
+# writeFields: the extra fields exist, the regime index is right, and
+# particlePressure * stressRatio is the shear stress
+add_test(NAME openfoam.writeFields COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkWriteFields)
