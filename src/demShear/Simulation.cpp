@@ -74,12 +74,6 @@ void Simulation::setIntervals() {
   snapshotEvery_ = every(cfg_.snapshotStrain);
 }
 
-void Simulation::refreshForces() {
-  // re-evaluate without advancing the springs: rebuild with the same state
-  NeighbourList copy = list_;
-  lastSums_ = ff_.compute(p_, box_, copy, 0.0);
-}
-
 void Simulation::step() {
   integ_.kick(p_, ff_);
   integ_.drift(p_, box_);

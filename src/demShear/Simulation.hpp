@@ -48,8 +48,6 @@ class Simulation {
   const std::vector<Sample>& samples() const { return samples_; }
   double timeStep() const { return integ_.dt; }
   long steps() const { return step_; }
-  /// Recompute the forces at the current state without advancing springs
-  void refreshForces();
 
   void writeCheckpoint(const std::string& path) const;
 
