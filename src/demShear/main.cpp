@@ -86,6 +86,8 @@ int main(int argc, char** argv) {
   fit->add_option("--fit", fitList, "comma-separated coefficients to vary, e.g. alphaHardC,alphaHardF,phiC")->required();
   fit->add_option("--start", startFile, "coefficient file with the starting and held values (default: Table I)");
   fit->add_option("--output", outFile, "OpenFOAM coefficient file to write (and FILE.json); default nessSunCoeffs");
+  bool splitResiduals = false;
+  fit->add_flag("--split", splitResiduals, "fit the contact and fluid parts of sigma separately (and P), not total sigma");
 
   std::string coeffFile;
   double tolerance = 0.25;
@@ -154,7 +156,7 @@ int main(int argc, char** argv) {
       suspension::NessSunCoefficients start;
       if (!startFile.empty()) start = readCoefficients(startFile);
       for (const auto& n : names) coefficientRef(start, n);  // unknown names stop here
-      const FitResult r = fitLaw(data, start, names);
+      const FitResult r = fitLaw(data, start, names, 200, splitResiduals ? Residuals::Split : Residuals::Total);
       std::printf("demShear fit: %zu points, %zu coefficients, %d iterations, %s, rms log residual %.4f\n",
                   data.size(), names.size(), r.iterations, r.converged ? "converged" : "NOT converged", r.rms);
       std::map<std::string, double> fitted;

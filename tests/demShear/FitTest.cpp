@@ -18,7 +18,8 @@ std::vector<FlowPoint> synthetic(const suspension::NessSunCoefficients& truth) {
     for (double g : {1e-5, 1e-4, 1e-3, 1e-2})
       for (double eta : {1e-3, 1e-2}) {
         const auto s = suspension::evaluateNessSun(truth, phi, g, eta);
-        d.push_back({phi, g, eta, s.sigmaHat, 0.0, s.PHat, 0.0, s.fluidFraction()});
+        d.push_back({phi, g, eta, s.sigmaHat, 0.0, s.PHat, 0.0, s.fluidFraction(),
+                     s.mu * s.contributions.contact(), s.mu * s.contributions.fluid()});
       }
   return d;
 }
@@ -41,6 +42,20 @@ TEST(Fit, RecoversKnownCoefficientsFromExactData) {
   EXPECT_LT(r.rms, 1e-6);
   // held coefficients stay where they were
   EXPECT_EQ(r.coeffs.alphaSoftC, start.alphaSoftC);
+}
+
+TEST(Fit, SplitResidualsRecoverTheFluidAndContactPrefactors) {
+  suspension::NessSunCoefficients truth;
+  truth.alphaHardF = 0.035;
+  truth.alphaSoftF = 0.4;
+  truth.alphaHardC = 0.015;
+  const auto data = synthetic(truth);
+  const FitResult r = fitLaw(data, suspension::NessSunCoefficients{},
+                             {"alphaHardC", "alphaHardF", "alphaSoftF"}, 200, Residuals::Split);
+  EXPECT_TRUE(r.converged);
+  EXPECT_NEAR(r.coeffs.alphaHardF / 0.035, 1.0, 1e-5);
+  EXPECT_NEAR(r.coeffs.alphaSoftF / 0.4, 1.0, 1e-5);
+  EXPECT_NEAR(r.coeffs.alphaHardC / 0.015, 1.0, 1e-5);
 }
 
 TEST(Fit, CoefficientFileRoundTrips) {

@@ -47,7 +47,8 @@ std::vector<FlowPoint> readFlowCurve(const std::string& path) {
       }
     }
     if (v.size() < head.size()) throw std::runtime_error(path + ":" + std::to_string(lineNo) + ": too few columns");
-    out.push_back({v[cPhi], v[cG], v[cE], v[cS], v[cSe], v[cP], v[cPe], v[cF] / v[cS]});
+    const std::size_t cC = col("sigmaXY_contact");
+    out.push_back({v[cPhi], v[cG], v[cE], v[cS], v[cSe], v[cP], v[cPe], v[cF] / v[cS], v[cC], v[cF]});
   }
   return out;
 }
@@ -76,15 +77,24 @@ double& coefficientRef(NessSunCoefficients& c, const std::string& n) {
 
 namespace {
 
-// residual vector: ln sigma and ln P of the model minus the DEM's
-Eigen::VectorXd residuals(const std::vector<FlowPoint>& d, const NessSunCoefficients& c) {
-  Eigen::VectorXd r(2 * d.size());
+// residual vector: ln sigma (or its contact and fluid parts) and ln P of the
+// model minus the DEM's
+Eigen::VectorXd residuals(const std::vector<FlowPoint>& d, const NessSunCoefficients& c, Residuals kind) {
+  const int per = kind == Residuals::Split ? 3 : 2;
+  Eigen::VectorXd r(per * d.size());
+  auto logRatio = [](double model, double dem) {
+    const double v = std::log(model) - std::log(dem);
+    return std::isfinite(v) ? v : 50.0;  // a parameter set the law rejects
+  };
   for (std::size_t k = 0; k < d.size(); ++k) {
     const auto s = suspension::evaluateNessSun(c, d[k].phi, d[k].gammaDotHat, d[k].etaHat);
-    r[2 * k] = std::log(s.sigmaHat) - std::log(d[k].sigma);
-    r[2 * k + 1] = std::log(s.PHat) - std::log(d[k].P);
-    if (!std::isfinite(r[2 * k])) r[2 * k] = 50.0;  // a parameter set the law rejects
-    if (!std::isfinite(r[2 * k + 1])) r[2 * k + 1] = 50.0;
+    if (kind == Residuals::Split) {
+      r[per * k] = logRatio(s.mu * s.contributions.contact(), d[k].sigmaContact);
+      r[per * k + 1] = logRatio(s.mu * s.contributions.fluid(), d[k].sigmaFluid);
+    } else {
+      r[per * k] = logRatio(s.sigmaHat, d[k].sigma);
+    }
+    r[per * k + per - 1] = logRatio(s.PHat, d[k].P);
   }
   return r;
 }
@@ -92,13 +102,14 @@ Eigen::VectorXd residuals(const std::vector<FlowPoint>& d, const NessSunCoeffici
 }  // namespace
 
 FitResult fitLaw(const std::vector<FlowPoint>& data, const NessSunCoefficients& start,
-                 const std::vector<std::string>& names, int maxIterations) {
+                 const std::vector<std::string>& names, int maxIterations, Residuals kind) {
   if (names.empty()) throw std::runtime_error("nothing to fit: give --fit with at least one coefficient");
   for (const FlowPoint& p : data)
-    if (!(p.sigma > 0 && p.P > 0))
+    if (!(p.sigma > 0 && p.P > 0) || (kind == Residuals::Split && !(p.sigmaContact > 0 && p.sigmaFluid > 0)))
       throw std::runtime_error("flow curve has a non-positive stress or pressure (phi " +
                                std::to_string(p.phi) + ", gammaDotHat " + std::to_string(p.gammaDotHat) + ")");
-  const std::size_t m = 2 * data.size(), np = names.size();
+  const int per = kind == Residuals::Split ? 3 : 2;
+  const std::size_t m = std::size_t(per) * data.size(), np = names.size();
   if (m <= np) throw std::runtime_error("fewer data than coefficients to fit");
 
   // Prefactors (alpha*, mu*) must stay positive: they are fitted as their
@@ -125,13 +136,13 @@ FitResult fitLaw(const std::vector<FlowPoint>& data, const NessSunCoefficients& 
       Eigen::VectorXd w = v;
       const double h = 1e-6 * std::max(1e-3, std::fabs(v[k]));
       w[k] += h;
-      J.col(k) = (residuals(data, apply(w)) - r0) / h;
+      J.col(k) = (residuals(data, apply(w), kind) - r0) / h;
     }
     return J;
   };
 
   FitResult res;
-  Eigen::VectorXd r = residuals(data, apply(x));
+  Eigen::VectorXd r = residuals(data, apply(x), kind);
   double cost = r.squaredNorm(), lambda = 1e-3;
   int it = 0;
   for (; it < maxIterations; ++it) {
@@ -144,7 +155,7 @@ FitResult fitLaw(const std::vector<FlowPoint>& data, const NessSunCoefficients& 
       Ad.diagonal() += lambda * A.diagonal().cwiseMax(1e-12);
       const Eigen::VectorXd step = Ad.ldlt().solve(-g);
       const Eigen::VectorXd xn = x + step;
-      const Eigen::VectorXd rn = residuals(data, apply(xn));
+      const Eigen::VectorXd rn = residuals(data, apply(xn), kind);
       const double cn = rn.squaredNorm();
       if (cn < cost) {
         const double rel = (cost - cn) / std::max(cost, 1e-300);
@@ -177,8 +188,8 @@ FitResult fitLaw(const std::vector<FlowPoint>& data, const NessSunCoefficients& 
     res.errors.push_back(logScale[k] ? v * e : e);  // d alpha = alpha d ln(alpha)
   }
   for (std::size_t k = 0; k < data.size(); ++k) {
-    res.residualSigma.push_back(r[2 * k]);
-    res.residualP.push_back(r[2 * k + 1]);
+    res.residualSigma.push_back(r[per * k]);  // (Split: the contact part)
+    res.residualP.push_back(r[per * k + per - 1]);
   }
   res.rms = std::sqrt(cost / double(m));
   return res;

@@ -3,7 +3,10 @@
 //
 // Residuals are in log space, r = ln(model) - ln(DEM), for the shear stress
 // and the pressure of every state point (both constrain the law: P the
-// branches of eqs. 6-8, sigma/P the stress ratio of eq. 9). The chosen
+// branches of eqs. 6-8, sigma/P the stress ratio of eq. 9). With
+// Residuals::Split the shear stress enters as its contact and fluid parts
+// (the law's: mu times the contact and fluid contributions to P), so that
+// the fit must also put the stress where the DEM has it. The chosen
 // subset of coefficients is found by Levenberg-Marquardt with a
 // finite-difference Jacobian (Eigen for the linear algebra); the others stay
 // at their given values. Prefactors (alpha*, mu*) are fitted as logarithms,
@@ -24,7 +27,12 @@ struct FlowPoint {
   double phi, gammaDotHat, etaHat;
   double sigma, sigmaErr, P, PErr;
   double fluidShare;  ///< sigma_fluid/sigma of the DEM
+  double sigmaContact = 0.0, sigmaFluid = 0.0;  ///< the DEM's parts of sigma
 };
+
+/// What the residuals compare: the total shear stress and pressure, or the
+/// contact and fluid parts of the shear stress separately (and the pressure)
+enum class Residuals { Total, Split };
 
 std::vector<FlowPoint> readFlowCurve(const std::string& csvPath);
 
@@ -43,6 +51,7 @@ struct FitResult {
 };
 
 FitResult fitLaw(const std::vector<FlowPoint>& data, const suspension::NessSunCoefficients& start,
-                 const std::vector<std::string>& names, int maxIterations = 200);
+                 const std::vector<std::string>& names, int maxIterations = 200,
+                 Residuals kind = Residuals::Total);
 
 }  // namespace demShear
