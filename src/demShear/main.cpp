@@ -68,6 +68,9 @@ int main(int argc, char** argv) {
   run->add_flag("--no-lubrication", noLub, "dry granular run (no lubrication forces)");
   run->add_option("--restart", restartFile, "continue from DIR/checkpoint.bin of an interrupted run");
   run->add_flag("--quiet", quiet, "no progress line");
+  std::vector<std::int64_t> seedList;
+  run->add_option("--seeds", seedList, "an ensemble: one run per seed (DIR/points/...), concurrently, and DIR/flowcurve.csv with the means and errors over the seeds")
+      ->delimiter(',');
 
   long benchSteps = 2000;
   std::int64_t benchN = 2000;
@@ -128,6 +131,20 @@ int main(int argc, char** argv) {
       take(oO, merged.output, cfg.output, "output", "--output");
       if (noLub) merged.lubrication = false;
 
+      if (!seedList.empty()) {
+        if (!restartFile.empty()) throw ConfigError("--seeds and --restart do not go together (an ensemble resumes by itself)");
+        // an ensemble is a one-point sweep over the seeds
+        SweepConfig sc;
+        sc.base = merged;
+        sc.phi = {merged.phi};
+        sc.gammaDotHat = {merged.gammaDotHat};
+        sc.etaHat = {merged.etaHat};
+        sc.seeds = seedList;
+        sc.output = merged.output;
+        sc.base.validate();
+        std::printf("%s\n", runSweep(sc, !quiet).c_str());
+        return 0;
+      }
       Simulation sim(merged);
       if (!restartFile.empty())
         sim.restart(restartFile);
