@@ -47,3 +47,8 @@ bad_input(badAboveMaxPackingMode "aboveMaxPacking clip in .*EilersCoeffs" Eilers
 # writeFields: the extra fields exist, the regime index is right, and
 # particlePressure * stressRatio is the shear stress
 add_test(NAME openfoam.writeFields COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkWriteFields)
+
+# aboveMaxPacking cap: cells at and above phiMax get nuMax, the others the law
+add_test(NAME openfoam.homogeneousShear.capAboveMaxPacking
+         COMMAND ${check} --entries "nuFluid 1e-6, nuMax 1e-3, aboveMaxPacking cap," KriegerDougherty
+                 -phiRange "(0.5 0.7)")

@@ -89,6 +89,26 @@ std::function<scalar(scalar, scalar)> classicLaw
 }
 
 
+//- With aboveMaxPacking cap, nu is nuMax where the law diverges
+std::function<scalar(scalar, scalar)> withCap
+(
+    const dictionary& c,
+    const std::function<scalar(scalar, scalar)>& law
+)
+{
+    if (c.getOrDefault<word>("aboveMaxPacking", "error") != "cap")
+    {
+        return law;
+    }
+    const scalar nuMax = get(c, "nuMax", 1e300);
+    return [law, nuMax](scalar phi, scalar gd)
+    {
+        const scalar nu = law(phi, gd);
+        return std::isfinite(nu) ? std::min(nu, nuMax) : nuMax;
+    };
+}
+
+
 //- The expected nu(phi, gammaDot) for the model named in the dictionary,
 //- from the plain C++ law; also returns the law's time scale (1 for
 //- rate-independent laws) so that rates can be given as gammaDotHat
@@ -155,27 +175,27 @@ std::function<scalar(scalar, scalar)> expectedNu
         suspension::KriegerDoughertyParams p;
         p.phiMax = get(c, "phiMax", p.phiMax);
         p.intrinsicViscosity = get(c, "intrinsicViscosity", p.intrinsicViscosity);
-        return classicLaw(p, &suspension::krieger, nuF, phiLimit);
+        return withCap(c, classicLaw(p, &suspension::krieger, nuF, phiLimit));
     }
     if (model == "MaronPierce")
     {
         suspension::MaronPierceParams p;
         p.phiMax = get(c, "phiMax", p.phiMax);
-        return classicLaw(p, &suspension::maronPierce, nuF, phiLimit);
+        return withCap(c, classicLaw(p, &suspension::maronPierce, nuF, phiLimit));
     }
     if (model == "Eilers")
     {
         suspension::EilersParams p;
         p.phiMax = get(c, "phiMax", p.phiMax);
         p.B = get(c, "B", p.B);
-        return classicLaw(p, &suspension::eilers, nuF, phiLimit);
+        return withCap(c, classicLaw(p, &suspension::eilers, nuF, phiLimit));
     }
     if (model == "MorrisBoulay")
     {
         suspension::MorrisBoulayParams p;
         p.phiMax = get(c, "phiMax", p.phiMax);
         p.Ks = get(c, "Ks", p.Ks);
-        return classicLaw(p, &suspension::morrisBoulay, nuF, phiLimit);
+        return withCap(c, classicLaw(p, &suspension::morrisBoulay, nuF, phiLimit));
     }
     if (model == "BoyerGuazzelliPouliquen")
     {
@@ -184,7 +204,7 @@ std::function<scalar(scalar, scalar)> expectedNu
         p.mu1 = get(c, "mu1", p.mu1);
         p.mu2 = get(c, "mu2", p.mu2);
         p.J0 = get(c, "J0", p.J0);
-        return classicLaw(p, &suspension::boyerGuazzelliPouliquen, nuF, phiLimit);
+        return withCap(c, classicLaw(p, &suspension::boyerGuazzelliPouliquen, nuF, phiLimit));
     }
     // Unknown model: OpenFOAM's run-time selection reports it
     return [](scalar, scalar) { return scalar(0); };
