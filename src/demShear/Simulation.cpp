@@ -41,16 +41,13 @@ Simulation::Simulation(const RunConfig& c) : cfg_(c) {
 void Simulation::initialise() {
   demShear::initialise(p_, box_, std::size_t(cfg_.particles), cfg_.phi, cfg_.sizeRatio,
                        std::uint64_t(cfg_.seed));
-  box_.gammaDot = cfg_.gammaDotHat;
   // affine start: streaming velocity and the rotation of the mean flow
   for (std::size_t i = 0; i < p_.size(); ++i) {
     p_.vx[i] = box_.streaming(p_.y[i]);
     p_.wz[i] = -0.5 * box_.gammaDot;
   }
   integ_.dt = stableTimeStep(p_, ff_, cfg_.dtSafety);
-  const double maxRadius = 0.5 * cfg_.sizeRatio;
-  list_.cutoff = ff_.range(maxRadius);
-  list_.skin = 0.3;
+  configureList();
   const double minL = box_.L.minCoeff();
   if (minL < 2.0 * (list_.cutoff + list_.skin))
     throw ConfigError("the box (" + std::to_string(minL) + " d) is too small for " +
@@ -61,6 +58,12 @@ void Simulation::initialise() {
   step_ = 0;
   samples_.clear();
   setIntervals();
+}
+
+void Simulation::configureList() {
+  // the largest pair range (two large spheres) and the skin, for every pair
+  list_.cutoff = ff_.range(0.5 * cfg_.sizeRatio);
+  list_.skin = 0.3;
 }
 
 void Simulation::setIntervals() {
@@ -394,9 +397,7 @@ void Simulation::restart(const std::string& path) {
   } catch (const std::exception& e) {
     throw ConfigError("--restart " + path + ": " + e.what());
   }
-  box_.gammaDot = cfg_.gammaDotHat;
-  list_.cutoff = ff_.range(0.5 * cfg_.sizeRatio);
-  list_.skin = 0.3;
+  configureList();
   list_.markBuilt(p_, box_);
   setIntervals();
 }

@@ -54,6 +54,7 @@ class Simulation {
  private:
   void sample();
   void setIntervals();
+  void configureList();
   void writeSnapshot(const std::string& path) const;
 
   RunConfig cfg_;

@@ -93,7 +93,8 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
         } else if (list.hx[k] != 0.0 || list.hy[k] != 0.0 || list.hz[k] != 0.0) {
           list.hx[k] = list.hy[k] = list.hz[k] = 0.0;  // out of contact: history dropped
         }
-        if (Lub && lubricationActs(lubrication, g)) {
+        const bool lubricated = Lub && lubricationActs(lubrication, g);
+        if (lubricated) {
           const PairForce l = demShear::lubrication(lubrication, g, dv, vt);
           const Vec3 fl = l.force();
           F += fl;
@@ -108,7 +109,7 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
             }
           }
         }
-        if (Sums && (g.h < 0.0 || (Lub && lubricationActs(lubrication, g)))) {
+        if (Sums && (g.h < 0.0 || lubricated)) {
           // peculiar relative velocity: the streaming difference is gammaDot r_ij.y
           const double wx = dv.x() - box.gammaDot * rij.y(), wy = dv.y();
           s.relVelByAngle[angleBin(wx, wy)] += std::hypot(wx, wy);
