@@ -61,8 +61,10 @@ void Simulation::initialise() {
 }
 
 void Simulation::configureList() {
-  // the largest pair range (two large spheres) and the skin, for every pair
+  // cells sized by the largest pair range (two large spheres) and the skin;
+  // each pair listed within its own range and the skin
   list_.cutoff = ff_.range(0.5 * cfg_.sizeRatio);
+  list_.gapFactor = ff_.gapFactor();
   list_.skin = 0.3;
 }
 
@@ -80,7 +82,7 @@ void Simulation::setIntervals() {
 void Simulation::step() {
   integ_.kick(p_, ff_);
   integ_.drift(p_, box_);
-  if (list_.needsRebuild(p_, box_)) list_.build(p_, box_);
+  if (list_.needsRebuild(p_, box_, integ_.dt)) list_.build(p_, box_);
   // stress and fabric sums only on the steps that are sampled
   const bool sampled = (step_ + 1) % sampleEvery_ == 0;
   lastSums_ = ff_.compute(p_, box_, list_, integ_.dt, sampled);

@@ -1,4 +1,4 @@
-add_executable(demShearTests PairForcesTest.cpp BoxTest.cpp SimulationTest.cpp FitTest.cpp)
+add_executable(demShearTests PairForcesTest.cpp BoxTest.cpp NeighbourListTest.cpp SimulationTest.cpp FitTest.cpp)
 target_link_libraries(demShearTests PRIVATE demShearCore GTest::gtest_main)
 # ctest runs tests side by side: one OpenMP thread each unless a test sets more
 gtest_discover_tests(demShearTests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)

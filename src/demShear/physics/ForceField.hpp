@@ -70,8 +70,10 @@ class ForceField {
   /// Largest centre distance at which any pair interacts, for the list
   double range(double maxRadius) const {
     const double dmax = 2.0 * maxRadius;
-    return 2.0 * maxRadius + (withLubrication ? lubrication.hOuter * dmax / 2.0 : 0.0);
+    return 2.0 * maxRadius + gapFactor() * dmax / 2.0;
   }
+  /// A pair interacts for h < gapFactor() d_ij
+  double gapFactor() const { return withLubrication ? lubrication.hOuter : 0.0; }
 
   /// Evaluate all forces; advances the tangential springs by dt. The pair
   /// sums (virial, fabric) are accumulated only when `withSums` (on the

@@ -7,8 +7,21 @@
 // bottom (top) row displaced by +offset (-offset) in x, so the x range of
 // candidate cells there is shifted accordingly (4 cells instead of 3).
 //
-// Rebuild when 2 max|displacement| + |change of offset| reaches the skin:
-// no pair can then have come within the interaction range unseen.
+// Rebuild criterion, for the sheared box. Between builds a pair separation
+// changes by u_i - u_j (the peculiar displacements, velocity minus the
+// streaming velocity gammaDot (y - Ly/2), integrated) plus the affine part
+// Delta(strain) * Delta y x-hat, for pairs inside the box and across the
+// sheared boundary alike (the image offset moves with the same affine
+// flow). A pair that comes within range has |Delta y| < cutoff + skin
+// throughout, so no pair can have come within its range unseen while
+//     2 max|u| + |Delta strain| (cutoff + skin) < skin.
+// (Counting the streaming displacement itself, or rebuilding whenever a
+// particle crosses the sheared boundary, would rebuild several times as
+// often.) u takes the streaming velocity at the end of the drift, not along
+// it: a difference of order gammaDot vy dt^2 per step, far inside the
+// factor 2 of the criterion. Each
+// pair is listed within its own range plus the skin; `cutoff` (the largest
+// range) only sizes the cells.
 #pragma once
 
 #include <algorithm>
@@ -29,23 +42,29 @@ class NeighbourList {
 
   double cutoff = 0.0;  ///< largest interaction range a_i + a_j + hOuter d_ij [d]
   double skin = 0.3;    ///< [d]
+  /// A pair is listed when r < a_i + a_j + gapFactor d_ij + skin: its own
+  /// range, not the largest one (for small-small pairs in a 1:1.4 mixture
+  /// the global range would list about twice the pairs). d_ij = 2 a_i a_j/(a_i + a_j).
+  double gapFactor = 0.0;
   long builds = 0;
 
   std::size_t pairs() const noexcept { return partner.size(); }
 
-  bool needsRebuild(const Particles& p, const LeesEdwardsBox& box) const {
-    if (rowStart.size() != p.size() + 1) return true;
+  /// Advance the displacements since the build by one step dt (call after
+  /// the drift) and say whether the list must be rebuilt.
+  bool needsRebuild(const Particles& p, const LeesEdwardsBox& box, double dt) {
+    if (rowStart.size() != p.size() + 1 || ux_.size() != p.size()) return true;
     double maxd2 = 0.0;
+    const double g = box.gammaDot, yc = 0.5 * box.L.y();
     for (std::size_t i = 0; i < p.size(); ++i) {
-      // displacement since the build, with the periodic wrap undone
-      double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i], dz = p.z[i] - z0_[i];
-      if (dy > 0.5 * box.L.y() || dy < -0.5 * box.L.y()) return true;  // crossed the sheared boundary
-      dx = LeesEdwardsBox::centred(dx, box.L.x());
-      dz = LeesEdwardsBox::centred(dz, box.L.z());
-      maxd2 = std::max(maxd2, dx * dx + dy * dy + dz * dz);
+      // peculiar velocity: the affine part is accounted for by the strain term
+      ux_[i] += dt * (p.vx[i] - g * (p.y[i] - yc));
+      uy_[i] += dt * p.vy[i];
+      uz_[i] += dt * p.vz[i];
+      maxd2 = std::max(maxd2, ux_[i] * ux_[i] + uy_[i] * uy_[i] + uz_[i] * uz_[i]);
     }
-    double doff = std::fabs(box.strain - strain0_) * box.L.y();
-    return 2.0 * std::sqrt(maxd2) + doff >= skin;
+    const double affine = std::fabs(box.strain - strain0_) * (cutoff + skin);
+    return 2.0 * std::sqrt(maxd2) + affine >= skin;
   }
 
   void build(const Particles& p, const LeesEdwardsBox& box) {
@@ -82,7 +101,6 @@ class NeighbourList {
     hy.clear();
     hz.clear();
     const double offset = box.offset();
-    const double range2 = range * range;
     std::vector<std::size_t> cells;
     std::vector<std::uint32_t> row;
     for (std::size_t i = 0; i < n; ++i) {
@@ -117,7 +135,9 @@ class NeighbourList {
           Vec3 rij;
           double dvx;
           box.minimumImage(ri, p.position(j), rij, dvx, offset);
-          if (rij.squaredNorm() < range2) row.push_back(j);
+          const double ai = p.radius[i], aj = p.radius[j];
+          const double rij2 = ai + aj + gapFactor * 2.0 * ai * aj / (ai + aj) + skin;
+          if (rij.squaredNorm() < rij2 * rij2) row.push_back(j);
         }
       }
       std::sort(row.begin(), row.end());
@@ -147,14 +167,14 @@ class NeighbourList {
   /// Take the current state as the reference of the rebuild criterion (a
   /// list read back from a checkpoint was built at exactly this state)
   void markBuilt(const Particles& p, const LeesEdwardsBox& box) {
-    x0_ = p.x;
-    y0_ = p.y;
-    z0_ = p.z;
+    ux_.assign(p.size(), 0.0);
+    uy_.assign(p.size(), 0.0);
+    uz_.assign(p.size(), 0.0);
     strain0_ = box.strain;
   }
 
  private:
-  std::vector<double> x0_, y0_, z0_;
+  std::vector<double> ux_, uy_, uz_;  ///< peculiar displacements since the build [d]
   double strain0_ = 0.0;
 };
 

@@ -1,0 +1,104 @@
+// The Verlet list in the sheared box: after every step of free streaming at
+// a high shear rate (particles crossing the sheared boundary, the offset
+// wrapping round the box), every pair within its own interaction range is
+// in the list. Checked against all N(N-1)/2 pairs.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "state/Box.hpp"
+#include "state/NeighbourList.hpp"
+#include "state/Particles.hpp"
+
+using namespace demShear;
+
+namespace {
+
+/// pairs (i < j) within a_i + a_j + gapFactor d_ij, by brute force
+std::vector<std::pair<std::size_t, std::size_t>> closePairs(const Particles& p,
+                                                            const LeesEdwardsBox& box,
+                                                            double gapFactor) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
+      Vec3 rij;
+      double dvx;
+      box.minimumImage(p.position(i), p.position(j), rij, dvx);
+      const double ai = p.radius[i], aj = p.radius[j];
+      const double range = ai + aj + gapFactor * 2.0 * ai * aj / (ai + aj);
+      if (rij.norm() < range) out.emplace_back(i, j);
+    }
+  return out;
+}
+
+bool listed(const NeighbourList& list, std::size_t i, std::size_t j) {
+  for (std::uint32_t k = list.rowStart[i]; k < list.rowStart[i + 1]; ++k)
+    if (list.partner[k] == j) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST(NeighbourList, HoldsEveryPairInRangeUnderStrongShear) {
+  Particles p;
+  const std::size_t n = 400;
+  p.resize(n);
+  LeesEdwardsBox box;
+  box.L = Vec3(7.0, 6.0, 6.5);
+  box.gammaDot = 0.5;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u01(0.0, 1.0), vel(-0.3, 0.3);
+  for (std::size_t i = 0; i < n; ++i) {
+    p.setRadius(i, i % 2 ? 0.5 : 0.7);
+    p.x[i] = box.L.x() * u01(rng);
+    p.y[i] = box.L.y() * u01(rng);
+    p.z[i] = box.L.z() * u01(rng);
+    // peculiar velocity plus streaming: free flight crosses the boundaries
+    p.vx[i] = box.streaming(p.y[i]) + vel(rng);
+    p.vy[i] = vel(rng);
+    p.vz[i] = vel(rng);
+  }
+  NeighbourList list;
+  list.gapFactor = 0.05;
+  list.cutoff = 1.4 + 0.05 * 0.7;
+  list.skin = 0.3;
+  const double dt = 0.01;
+  long checked = 0;
+  for (int step = 0; step < 1200; ++step) {  // strain 6: the offset wraps round
+    box.strain += box.gammaDot * dt;
+    for (std::size_t i = 0; i < n; ++i) {
+      Vec3 r(p.x[i] + dt * p.vx[i], p.y[i] + dt * p.vy[i], p.z[i] + dt * p.vz[i]);
+      box.wrap(r, p.vx[i]);
+      p.x[i] = r.x(); p.y[i] = r.y(); p.z[i] = r.z();
+    }
+    if (list.needsRebuild(p, box, dt)) list.build(p, box);
+    for (const auto& [i, j] : closePairs(p, box, list.gapFactor)) {
+      ASSERT_TRUE(listed(list, i, j)) << "pair " << i << "," << j << " missing at step " << step;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+  // the criterion is not rebuilding every step
+  EXPECT_LT(list.builds, 600);
+  EXPECT_GT(list.builds, 10);
+}
+
+TEST(NeighbourList, ListsEachPairWithinItsOwnRange) {
+  // small spheres (range 1 d + skin 0.3 d): the pair at 1.2 d is listed, the
+  // pair at 1.35 d is not, although the largest range plus skin (1.7 d) covers it
+  Particles p;
+  p.resize(4);
+  for (std::size_t i = 0; i < 4; ++i) p.setRadius(i, 0.5);
+  LeesEdwardsBox box;
+  box.L = Vec3(10, 10, 10);
+  p.x = {1.0, 2.2, 5.0, 6.35};
+  p.y = {5.0, 5.0, 5.0, 5.0};
+  p.z = {5.0, 5.0, 5.0, 5.0};
+  NeighbourList list;
+  list.cutoff = 1.4;
+  list.skin = 0.3;
+  list.build(p, box);
+  EXPECT_TRUE(listed(list, 0, 1));
+  EXPECT_FALSE(listed(list, 2, 3));
+  EXPECT_EQ(list.pairs(), 1u);
+}
