@@ -32,6 +32,7 @@ Simulation::Simulation(const RunConfig& c) : cfg_(c) {
   ff_.lubrication.etaF = cfg_.etaHat;
   ff_.lubrication.hInner = cfg_.hInner;
   ff_.lubrication.hOuter = cfg_.hOuter;
+  ff_.implicitNormalLubrication = cfg_.normalLubrication == "implicit";
   ff_.contact.kn = 1.0;
   ff_.contact.kt = cfg_.ktOverKn;
   ff_.contact.friction = cfg_.friction;
@@ -80,13 +81,9 @@ void Simulation::setIntervals() {
 }
 
 void Simulation::step() {
-  integ_.kick(p_, ff_);
-  integ_.drift(p_, box_);
-  if (list_.needsRebuild(p_, box_, integ_.dt)) list_.build(p_, box_);
   // stress and fabric sums only on the steps that are sampled
   const bool sampled = (step_ + 1) % sampleEvery_ == 0;
-  lastSums_ = ff_.compute(p_, box_, list_, integ_.dt, sampled);
-  integ_.kick(p_, ff_);
+  lastSums_ = integ_.step(p_, box_, list_, ff_, sampled);
   ++step_;
 }
 
@@ -236,6 +233,8 @@ void Simulation::writeResults() const {
   j["lengthUnit"] = "small-particle diameter d";
   j["strain"] = box_.strain;
   j["timeStep"] = integ_.dt;
+  j["steps"] = step_;
+  j["neighbourListBuilds"] = list_.builds;
   j["steadySamples"] = steady.size();
   j["sigmaXYHat"] = {{"total", me(sT)}, {"contact", me(sC)}, {"fluid", me(sF)}, {"kinetic", me(sK)}};
   j["PHat"] = {{"total", me(pT)}, {"contact", me(pC)}, {"fluid", me(pF)}, {"kinetic", me(pK)}};
@@ -283,7 +282,7 @@ void Simulation::writeResults() const {
 
 namespace {
 
-const char kMagic[] = "demShear-checkpoint-1";
+const char kMagic[] = "demShear-checkpoint-2";
 
 template <class T>
 void put(std::ostream& o, const T& v) {
@@ -341,8 +340,10 @@ void Simulation::writeCheckpoint(const std::string& path) const {
           putVec(o, *v);
         putVec(o, list_.rowStart);
         putVec(o, list_.partner);
+        putVec(o, list_.workStart);
         for (auto* v : {&list_.hx, &list_.hy, &list_.hz}) putVec(o, *v);
         for (auto* v : {&ff_.fx, &ff_.fy, &ff_.fz, &ff_.tx, &ff_.ty, &ff_.tz}) putVec(o, *v);
+        putVec(o, ff_.packDampers());
         put(o, lastSums_);
         put(o, std::uint64_t(samples_.size()));
         for (const Sample& s : samples_) put(o, s);
@@ -385,8 +386,12 @@ void Simulation::restart(const std::string& path) {
     for (std::size_t i = 0; i < n; ++i) p_.setRadius(i, p_.radius[i]);
     getVec(in, list_.rowStart);
     getVec(in, list_.partner);
+    getVec(in, list_.workStart);
     for (auto* v : {&list_.hx, &list_.hy, &list_.hz}) getVec(in, *v);
     for (auto* v : {&ff_.fx, &ff_.fy, &ff_.fz, &ff_.tx, &ff_.ty, &ff_.tz}) getVec(in, *v);
+    std::vector<double> dampers;
+    getVec(in, dampers);
+    ff_.unpackDampers(dampers);
     get(in, lastSums_);
     std::uint64_t ns;
     get(in, ns);

@@ -28,7 +28,13 @@ using namespace demShear;
 
 namespace {
 
-double benchmark(RunConfig c, long steps, int threads) {
+struct BenchResult {
+  double particleSteps;  ///< particle-steps per second
+  double dt;             ///< time step [t0]
+  double strainPerHour;  ///< strain per hour of wall time
+};
+
+BenchResult benchmark(RunConfig c, long steps, int threads) {
   c.threads = threads;
   c.checkpointStrain = 0.0;
   Simulation sim(c);
@@ -37,7 +43,8 @@ double benchmark(RunConfig c, long steps, int threads) {
   const auto t0 = std::chrono::steady_clock::now();
   for (long k = 0; k < steps; ++k) sim.step();
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return double(steps) * double(sim.particles().size()) / s;
+  return {double(steps) * double(sim.particles().size()) / s, sim.timeStep(),
+          3600.0 * double(steps) * sim.timeStep() * c.gammaDotHat / s};
 }
 
 }  // namespace
@@ -65,6 +72,9 @@ int main(int argc, char** argv) {
   CLI::Option* oF = run->add_option("--friction", cfg.friction, "Coulomb friction mu_p (default 1)");
   CLI::Option* oTr = run->add_option("--transient-strain", cfg.transientStrain, "strain left out of the averages (default 1)");
   CLI::Option* oO = run->add_option("--output", cfg.output, "output folder (default demShear-run)");
+  CLI::Option* oNL = run->add_option("--normal-lubrication", cfg.normalLubrication,
+                                     "eq. 1a as pairwise exact \"implicit\" dampers (default; allows a 10x larger dt) or \"explicit\" forces")
+                         ->check(CLI::IsMember({"implicit", "explicit"}));
   run->add_flag("--no-lubrication", noLub, "dry granular run (no lubrication forces)");
   run->add_option("--restart", restartFile, "continue from DIR/checkpoint.bin of an interrupted run");
   run->add_flag("--quiet", quiet, "no progress line");
@@ -129,6 +139,7 @@ int main(int argc, char** argv) {
       take(oF, merged.friction, cfg.friction, "friction", "--friction");
       take(oTr, merged.transientStrain, cfg.transientStrain, "transientStrain", "--transient-strain");
       take(oO, merged.output, cfg.output, "output", "--output");
+      take(oNL, merged.normalLubrication, cfg.normalLubrication, "normalLubrication", "--normal-lubrication");
       if (noLub) merged.lubrication = false;
 
       if (!seedList.empty()) {
@@ -258,17 +269,30 @@ int main(int argc, char** argv) {
 #ifdef _OPENMP
       maxThreads = omp_get_num_procs();
 #endif
-      const double lub1 = benchmark(c, benchSteps, 1);
-      const double lub2 = maxThreads >= 2 ? benchmark(c, benchSteps, 2) : 0.0;
+      const BenchResult lub1 = benchmark(c, benchSteps, 1);
+      const BenchResult lub2 = maxThreads >= 2 ? benchmark(c, benchSteps, 2) : BenchResult{0, 0, 0};
+      RunConfig expl = c;
+      expl.normalLubrication = "explicit";
+      const BenchResult exp1 = benchmark(expl, benchSteps, 1);
       RunConfig dry = c;
       dry.lubrication = false;
-      const double dry1 = benchmark(dry, benchSteps, 1);
+      const BenchResult dry1 = benchmark(dry, benchSteps, 1);
       std::printf("demShear bench: N = %lld, phi = 0.56, gammaDotHat = 1e-3, etaHat = 2.15e-3, mu_p = 1, %ld steps\n",
                   static_cast<long long>(benchN), benchSteps);
-      std::printf("  lubricated, 1 thread : %.3e particle-steps/s\n", lub1);
-      if (lub2 > 0)
-        std::printf("  lubricated, 2 threads: %.3e particle-steps/s  (%.2fx one thread)\n", lub2, lub2 / lub1);
-      std::printf("  dry,        1 thread : %.3e particle-steps/s  (%.2fx lubricated)\n", dry1, dry1 / lub1);
+      std::printf("  %-34s %10s %18s %14s\n", "case", "dt", "particle-steps/s", "strain/hour");
+      auto line = [](const char* name, const BenchResult& r, const std::string& note) {
+        std::printf("  %-34s %10.3e %18.3e %14.3g  %s\n", name, r.dt, r.particleSteps, r.strainPerHour,
+                    note.c_str());
+      };
+      char buf[96];
+      line("lubricated implicit, 1 thread", lub1, "");
+      if (lub2.particleSteps > 0) {
+        std::snprintf(buf, sizeof buf, "(%.2fx one thread)", lub2.particleSteps / lub1.particleSteps);
+        line("lubricated implicit, 2 threads", lub2, buf);
+      }
+      std::snprintf(buf, sizeof buf, "(implicit: %.2fx the strain rate of work)", lub1.strainPerHour / exp1.strainPerHour);
+      line("lubricated explicit, 1 thread", exp1, buf);
+      line("dry, 1 thread", dry1, "");
       return 0;
     }
   } catch (const ConfigError& e) {

@@ -37,36 +37,98 @@ struct Pair {
 
 // m_eff du/dt = -K u/h with K = 3 pi eta d_ij^2/2 integrates to
 // u(h) = u0 + (K/m_eff) ln(h/h0) (u: approach speed): the exact solution of
-// the normal lubrication ODE.
-TEST(Lubrication, TwoSpheresApproachAsTheExactODE) {
-  const double a = 0.5, h0 = 0.02, u0 = 0.05, eta = 0.01;
+// the normal lubrication ODE. Both treatments of the normal force: the
+// explicit force and the implicit pair damper (first order in dt by the
+// splitting, second order explicit).
+namespace {
+
+struct Approach {
+  double u, h, momentum;
+};
+
+Approach approach(bool implicit, double dt, double hEnd) {
+  const double a = 0.5, h0 = 0.02, u0 = 0.05;
   Pair s(a, a, h0, u0);
-  s.ff.lubrication.etaF = eta;
+  s.ff.lubrication.etaF = 0.01;
   s.ff.lubrication.hInner = 1e-4;
   s.ff.lubrication.hOuter = 0.1;
   s.ff.contact.friction = 0.0;
+  s.ff.implicitNormalLubrication = implicit;
   Integrator integ;
-  integ.dt = 1e-4;
+  integ.dt = dt;
   s.list.build(s.p, s.box);
   s.ff.compute(s.p, s.box, s.list, 0.0);
-  const double dij = a;  // d_i d_j/(d_i + d_j) with d = 2a
-  const double K = 1.5 * M_PI * eta * dij * dij;
-  const double mEff = 0.5 * s.p.mass[0];
-  const double hEnd = 0.01;
   double h = h0;
   while (h > hEnd) {
-    integ.kick(s.p, s.ff);
-    integ.drift(s.p, s.box);
-    s.ff.compute(s.p, s.box, s.list, integ.dt);
-    integ.kick(s.p, s.ff);
+    integ.step(s.p, s.box, s.list, s.ff, false);
     h = s.p.x[1] - s.p.x[0] - 2 * a;
   }
-  const double u = s.p.vx[0] - s.p.vx[1];
-  const double exact = u0 + K / mEff * std::log(h / h0);
-  EXPECT_GT(exact, 0.0);
-  EXPECT_NEAR(u / exact, 1.0, 2e-3);
-  // momentum is conserved exactly
+  return {s.p.vx[0] - s.p.vx[1], h, s.p.mass[0] * s.p.vx[0] + s.p.mass[1] * s.p.vx[1]};
+}
+
+}  // namespace
+
+TEST(Lubrication, TwoSpheresApproachAsTheExactODE) {
+  const double a = 0.5, h0 = 0.02, u0 = 0.05, eta = 0.01;
+  const double dij = a;  // d_i d_j/(d_i + d_j) with d = 2a
+  const double K = 1.5 * M_PI * eta * dij * dij;
+  const double mEff = 0.5 * M_PI / 6.0;
+  for (bool implicit : {false, true}) {
+    SCOPED_TRACE(implicit ? "implicit" : "explicit");
+    const Approach r = approach(implicit, 1e-4, 0.01);
+    const double exact = u0 + K / mEff * std::log(r.h / h0);
+    EXPECT_GT(exact, 0.0);
+    EXPECT_NEAR(r.u / exact, 1.0, 2e-3);
+    // momentum is conserved exactly
+    EXPECT_NEAR(r.momentum, 0.0, 1e-15);
+  }
+}
+
+// A stiff damper on a pushed pair: two spheres overlapping by delta0, pushed
+// apart by the contact spring against the normal lubrication at hInner, with
+// c dt/m_eff = 10 (five times the explicit limit). Exact: the overdamped
+// oscillator m_eff delta'' + c delta' + kn delta = 0, delta'(0) = 0. The
+// implicit damper follows its slow mode (the squeeze-flow mobility) although
+// it does not resolve the fast one; the explicit force at this dt diverges.
+TEST(Lubrication, ImplicitDamperKeepsTheMobilityFarBeyondTheExplicitLimit) {
+  const double a = 0.5, delta0 = 0.01, dt = 0.05, kn = 1.0;
+  const double mEff = 0.5 * M_PI / 6.0;
+  const double c = 10.0 * mEff / dt;
+  const double hInner = 1e-3, dij = a;
+  const double eta = c * hInner * dij / (1.5 * M_PI * dij * dij);  // eq. 1a at h = hInner d_ij
+  auto pair = [&](bool implicit) {
+    Pair s(a, a, -delta0, 0.0);
+    s.ff.lubrication.etaF = eta;
+    s.ff.lubrication.hInner = hInner;
+    s.ff.lubrication.hOuter = 0.05;
+    s.ff.contact.kn = kn;
+    s.ff.contact.friction = 0.0;
+    s.ff.implicitNormalLubrication = implicit;
+    s.list.build(s.p, s.box);
+    s.ff.compute(s.p, s.box, s.list, 0.0);
+    return s;
+  };
+  const double b = c / mEff, w2 = kn / mEff;
+  const double r1 = 0.5 * (-b + std::sqrt(b * b - 4.0 * w2)), r2 = 0.5 * (-b - std::sqrt(b * b - 4.0 * w2));
+  auto exact = [&](double t) { return delta0 * (r2 * std::exp(r1 * t) - r1 * std::exp(r2 * t)) / (r2 - r1); };
+  Integrator integ;
+  integ.dt = dt;
+  Pair s = pair(true);
+  for (int k = 1; k <= 600; ++k) {  // t = 30: the overlap relaxes to about 0.56 delta0
+    integ.step(s.p, s.box, s.list, s.ff, false);
+    const double delta = 2 * a - (s.p.x[1] - s.p.x[0]);
+    if (k % 100 == 0) {
+      EXPECT_NEAR(delta / exact(k * dt), 1.0, 0.02) << "t = " << k * dt;
+    }
+  }
   EXPECT_NEAR(s.p.mass[0] * s.p.vx[0] + s.p.mass[1] * s.p.vx[1], 0.0, 1e-15);
+  Pair e = pair(false);
+  double worst = 0.0;
+  for (int k = 0; k < 50; ++k) {
+    integ.step(e.p, e.box, e.list, e.ff, false);
+    worst = std::max(worst, std::fabs(2 * a - (e.p.x[1] - e.p.x[0])));
+  }
+  EXPECT_GT(worst, 10.0 * delta0);
 }
 
 TEST(Lubrication, TangentialForceIsEquation1bByHand) {
@@ -122,10 +184,7 @@ TEST(Contact, HeadOnElasticCollisionConservesEnergy) {
   const double e0 = energy();
   bool touched = false;
   for (int k = 0; k < 200000; ++k) {
-    integ.kick(s.p, s.ff);
-    integ.drift(s.p, s.box);
-    s.ff.compute(s.p, s.box, s.list, integ.dt);
-    integ.kick(s.p, s.ff);
+    integ.step(s.p, s.box, s.list, s.ff, false);
     const double h = s.p.x[1] - s.p.x[0] - 2 * a;
     if (h < 0) touched = true;
     if (touched && h > 0.001) break;

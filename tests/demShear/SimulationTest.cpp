@@ -106,8 +106,9 @@ TEST(Simulation, DiluteNonInteractingSystemStreamsAffinely) {
   Simulation sim(c);
   sim.initialise();
   // far apart: no forces, so every peculiar velocity stays zero while the
-  // particles cross the sheared boundaries
-  for (int k = 0; k < 20000; ++k) sim.step();
+  // particles cross the sheared boundaries (strain 2)
+  const long steps = std::lround(2.0 / (c.gammaDotHat * sim.timeStep()));
+  for (long k = 0; k < steps; ++k) sim.step();
   const Particles& p = sim.particles();
   double worst = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -115,7 +116,7 @@ TEST(Simulation, DiluteNonInteractingSystemStreamsAffinely) {
     worst = std::max(worst, std::fabs(p.vy[i]) + std::fabs(p.vz[i]));
   }
   EXPECT_LT(worst, 1e-12);
-  EXPECT_NEAR(sim.box().strain, 20000 * sim.timeStep() * c.gammaDotHat, 1e-12);
+  EXPECT_NEAR(sim.box().strain, double(steps) * sim.timeStep() * c.gammaDotHat, 1e-12);
 }
 
 TEST(Simulation, RestartEqualsTheUninterruptedRun) {

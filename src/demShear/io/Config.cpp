@@ -44,6 +44,7 @@ void RunConfig::readToml(const std::string& path, const std::vector<std::string>
       {"lubrication", "enabled", 'b', &lubrication},
       {"lubrication", "hInner", 'd', &hInner},
       {"lubrication", "hOuter", 'd', &hOuter},
+      {"lubrication", "normal", 's', &normalLubrication},
       {"run", "strain", 'd', &strain},
       {"run", "transientStrain", 'd', &transientStrain},
       {"run", "dtSafety", 'd', &dtSafety},
@@ -101,7 +102,8 @@ void RunConfig::readToml(const std::string& path, const std::vector<std::string>
           *static_cast<std::string*>(found->member) = *v;
         }
       }
-      source[key == "enabled" ? "lubrication" : key] = where(node, path, full);
+      source[key == "enabled" ? "lubrication" : key == "normal" ? "normalLubrication" : key] =
+          where(node, path, full);
     }
   }
 }
@@ -132,6 +134,9 @@ void RunConfig::validate() const {
   check(strain > 0.0, "strain", "--strain", "must be > 0", strain);
   check(transientStrain >= 0.0 && transientStrain < strain, "transientStrain", "transientStrain",
         "must lie in [0, strain)", transientStrain);
+  if (normalLubrication != "implicit" && normalLubrication != "explicit")
+    throw ConfigError(src("normalLubrication", "--normal-lubrication") +
+                      " must be \"implicit\" or \"explicit\", got \"" + normalLubrication + "\"");
   check(dtSafety > 0.0 && dtSafety <= 1.0, "dtSafety", "dtSafety", "must lie in (0, 1]", dtSafety);
   check(sampleStrain > 0.0, "sampleStrain", "sampleStrain", "must be > 0", sampleStrain);
   check(checkpointStrain >= 0.0, "checkpointStrain", "checkpointStrain", "must be >= 0", checkpointStrain);
@@ -145,7 +150,7 @@ std::string RunConfig::fingerprint() const {
   s << "phi=" << phi << " particles=" << particles << " sizeRatio=" << sizeRatio << " seed=" << seed
     << " gammaDotHat=" << gammaDotHat << " etaHat=" << etaHat << " friction=" << friction
     << " ktOverKn=" << ktOverKn << " lubrication=" << lubrication << " hInner=" << hInner
-    << " hOuter=" << hOuter << " dtSafety=" << dtSafety << " sampleStrain=" << sampleStrain
+    << " hOuter=" << hOuter << " normalLubrication=" << normalLubrication << " dtSafety=" << dtSafety << " sampleStrain=" << sampleStrain
     << " checkpointStrain=" << checkpointStrain;
   return s.str();
 }

@@ -27,6 +27,7 @@ struct RunConfig {
   bool lubrication = true;         ///< lubrication forces on/off
   double hInner = 0.001;           ///< inner cut-off / d_ij [-]
   double hOuter = 0.05;            ///< outer cut-off / d_ij [-]
+  std::string normalLubrication = "implicit";  ///< eq. 1a as "implicit" pair dampers or "explicit" forces
   // [run]
   double strain = 5.0;             ///< total strain [-]
   double transientStrain = 1.0;    ///< strain discarded before averaging [-]

@@ -1,6 +1,7 @@
 #include "ForceField.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -27,18 +28,26 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
   nThreads = omp_get_max_threads();
 #endif
   if (int(buffers_.size()) != nThreads) buffers_.assign(nThreads, {});
+  const bool implicitNormal = Lub && implicitNormalLubrication;
+  if (implicitNormal) {
+    const int fit = int(box.L.z() / list.cutoff);  // slabs no thinner than the largest range
+    slabs_ = fit >= 3 ? 3 * (fit / 3) : 1;
+    if (int(dampers_.size()) != nThreads) dampers_.assign(nThreads, {});
+  }
+  const double slabsPerLength = double(slabs_) / box.L.z();
   std::vector<PairSums> sums(nThreads);
   const double offset = box.offset();
 
-  // Rows split so that each thread gets the same number of pairs (rows of a
-  // half list shrink with i): balanced, and the same split every step, so
-  // each pair is always summed by the same thread in the same order.
+  // Rows split so that each thread gets the same estimated work (rows of a
+  // half list shrink with i, and rows differ in how many of their pairs
+  // interact): fixed between list builds, so each pair is always summed by
+  // the same thread in the same order.
   std::vector<std::size_t> rowBegin(nThreads + 1, n);
-  const std::size_t nPairs = list.pairs();
-  for (int t = 0; t <= nThreads; ++t) {
-    const std::uint32_t target = std::uint32_t(nPairs * std::size_t(t) / std::size_t(nThreads));
-    rowBegin[t] = std::size_t(std::lower_bound(list.rowStart.begin(), list.rowStart.end() - 1, target) -
-                              list.rowStart.begin());
+  const double work = list.workStart.back();
+  for (int t = 0; t < nThreads; ++t) {
+    const double target = work * double(t) / double(nThreads);
+    rowBegin[t] = std::size_t(std::lower_bound(list.workStart.begin(), list.workStart.end() - 1, target) -
+                              list.workStart.begin());
   }
   rowBegin[nThreads] = n;
 
@@ -50,6 +59,11 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
 #endif
     buffers_[t].assign(6 * n, 0.0);
     double* f = buffers_[t].data();  // fx | fy | fz | tx | ty | tz
+    if (implicitNormal) {
+      std::vector<DamperSlab>& mine = dampers_[t];
+      if (int(mine.size()) != slabs_) mine.assign(std::size_t(slabs_), {});
+      for (DamperSlab& d : mine) d.dampers.clear();
+    }
     PairSums s;  // thread-local: no false sharing between the threads' sums
 
     for (std::size_t i = rowBegin[t]; i < rowBegin[t + 1]; ++i) {
@@ -95,14 +109,22 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
         }
         const bool lubricated = Lub && lubricationActs(lubrication, g);
         if (lubricated) {
-          const PairForce l = demShear::lubrication(lubrication, g, dv, vt);
+          PairForce l = demShear::lubrication(lubrication, g, dv, vt);
+          if (implicitNormal) {
+            // the normal part is dampNormalLubrication's
+            const int slab = std::min(slabs_ - 1, int(p.z[i] * slabsPerLength));
+            dampers_[t][std::size_t(slab)].dampers.push_back(
+                {std::uint32_t(i), std::uint32_t(j), normalLubricationCoefficient(lubrication, g), dvx,
+                 g.r, g.n, Sums ? l.tangential : Vec3::Zero(), 0.0, 0.0, 0.0});
+            l.normal = Vec3::Zero();
+          }
           const Vec3 fl = l.force();
           F += fl;
           Ti += l.torqueI(g);
           Tj += l.torqueJ(g);
           if (Sums) {
             s.fluidVirial += rij * fl.transpose();
-            s.lubByAngle[angleBin(g.n.x(), g.n.y())] += fl.norm();
+            if (!implicitNormal) s.lubByAngle[angleBin(g.n.x(), g.n.y())] += fl.norm();
             if (g.h > 0.0) {
               s.lubFabric += g.n * g.n.transpose();
               ++s.lubricated;
@@ -145,6 +167,109 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
   PairSums total;
   for (const PairSums& s : sums) total += s;
   return total;
+}
+
+void ForceField::dampNormalLubrication(Particles& p, double h, PairSums& sums, bool withSums) {
+  if (!withLubrication || !implicitNormalLubrication || dampers_.empty()) return;
+  const int nThreads = int(dampers_.size());
+  const int colours = slabs_ >= 3 ? 3 : 1;
+  std::vector<PairSums> part(nThreads);
+#pragma omp parallel num_threads(nThreads)
+  {
+    int t = 0;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+#endif
+    PairSums s;
+    for (int c = 0; c < colours; ++c) {
+      // slabs c, c + 3, ...: no particle in common (implicit barrier after each colour)
+#pragma omp for schedule(static)
+      for (int k = 0; k < slabs_ / colours; ++k) {
+        const std::size_t slab = std::size_t(c + colours * k);
+        for (std::vector<DamperSlab>& segment : dampers_) {  // threads' rows in order
+          for (Damper& d : segment[slab].dampers) {
+            const double mi = p.mass[d.i], mj = p.mass[d.j];
+            const double mEff = mi * mj / (mi + mj);
+            if (d.forStep != h) {  // first use at this half step: exp(-y), h (phi1(y) - exp(-y))
+              const double y = d.c * h / mEff;
+              const double em1 = std::expm1(-y);
+              d.decay = 1.0 + em1;
+              d.gain = h * (y > 0.0 ? -em1 / y - d.decay : 0.0);
+              d.forStep = h;
+            }
+            const double vn = (p.vx[d.i] - p.vx[d.j] - d.dvx) * d.n.x() +
+                              (p.vy[d.i] - p.vy[d.j]) * d.n.y() + (p.vz[d.i] - p.vz[d.j]) * d.n.z();
+            // relative normal acceleration by the explicit forces of the kick just made
+            const double an = (fx[d.i] / mi - fx[d.j] / mj) * d.n.x() +
+                              (fy[d.i] / mi - fy[d.j] / mj) * d.n.y() +
+                              (fz[d.i] / mi - fz[d.j] / mj) * d.n.z();
+            // v -> v exp(-y) + a h (phi1(y) - exp(-y)); J = impulse on i
+            const double J = mEff * (vn * (d.decay - 1.0) + an * d.gain);
+            const Vec3 Jn = J * d.n;
+            p.vx[d.i] += Jn.x() / mi;
+            p.vy[d.i] += Jn.y() / mi;
+            p.vz[d.i] += Jn.z() / mi;
+            p.vx[d.j] -= Jn.x() / mj;
+            p.vy[d.j] -= Jn.y() / mj;
+            p.vz[d.j] -= Jn.z() / mj;
+            if (withSums) {
+              const Vec3 F = Jn / h;  // the half step's mean normal lubrication force on i
+              s.fluidVirial += (d.r * d.n) * F.transpose();
+              s.lubByAngle[angleBin(d.n.x(), d.n.y())] += (F + d.tangential).norm();
+            }
+          }
+        }
+      }
+    }
+    part[t] = s;
+  }
+  if (withSums)
+    for (const PairSums& s : part) sums += s;  // in thread order
+}
+
+namespace {
+constexpr int kDamperNumbers = 17;
+}
+
+std::vector<double> ForceField::packDampers() const {
+  std::vector<double> out{double(slabs_)};
+  for (int slab = 0; slab < slabs_; ++slab) {
+    std::size_t count = 0;
+    for (const auto& segment : dampers_)
+      if (std::size_t(slab) < segment.size()) count += segment[std::size_t(slab)].dampers.size();
+    out.push_back(double(count));
+    for (const auto& segment : dampers_) {
+      if (std::size_t(slab) >= segment.size()) continue;
+      for (const Damper& d : segment[std::size_t(slab)].dampers) {
+        const double v[kDamperNumbers] = {double(d.i), double(d.j), d.c, d.dvx, d.r,
+                                          d.n.x(), d.n.y(), d.n.z(), d.tangential.x(),
+                                          d.tangential.y(), d.tangential.z(), d.decay, d.gain,
+                                          d.forStep, 0.0, 0.0, 0.0};
+        out.insert(out.end(), v, v + kDamperNumbers);
+      }
+    }
+  }
+  return out;
+}
+
+void ForceField::unpackDampers(const std::vector<double>& packed) {
+  // all into one thread's segment: the sweep visits a slab's segments in
+  // order, so the concatenation is the same sequence
+  dampers_.assign(1, {});
+  if (packed.empty()) return;
+  std::size_t k = 0;
+  slabs_ = int(packed[k++]);
+  dampers_[0].assign(std::size_t(slabs_), {});
+  for (int slab = 0; slab < slabs_; ++slab) {
+    const std::size_t count = std::size_t(packed.at(k++));
+    auto& list = dampers_[0][std::size_t(slab)].dampers;
+    for (std::size_t m = 0; m < count; ++m, k += kDamperNumbers) {
+      if (k + kDamperNumbers > packed.size()) throw std::runtime_error("damper list is truncated");
+      const double* v = packed.data() + k;
+      list.push_back({std::uint32_t(v[0]), std::uint32_t(v[1]), v[2], v[3], v[4],
+                      Vec3(v[5], v[6], v[7]), Vec3(v[8], v[9], v[10]), v[11], v[12], v[13]});
+    }
+  }
 }
 
 template PairSums ForceField::computeImpl<true, true>(const Particles&, const LeesEdwardsBox&,

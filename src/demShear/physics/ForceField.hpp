@@ -3,6 +3,26 @@
 // fabric need. OpenMP over rows of the half list with per-thread force
 // buffers reduced in thread order: no races, no atomics, and results that
 // depend on the thread count only through the order of floating-point sums.
+//
+// The normal lubrication force (eq. 1a) is either a force of this loop
+// (explicit) or, by default, integrated implicitly by
+// dampNormalLubrication() inside each half kick: its resistance
+// c = 3 pi etaF d_ij^2/(2h) reaches 1/hInner times the Stokes drag, so an
+// explicit damper needs c dt/m_eff < 2, a time step ten times below the
+// contact time at the paper's etaHat. Implicitly, pair by pair, the relative
+// normal velocity follows the exact solution of
+//     dv_n/dt = a_n - (c/m_eff) v_n
+// over the half step h, with a_n the relative normal acceleration by the
+// explicit forces of that kick (an exponential integrator):
+//     v_n -> v_n exp(-y) + a_n h phi1(y),  y = c h/m_eff, phi1 = (1 - e^-y)/y.
+// Unlike a plain exponential decay after the kick (Shardlow's splitting of
+// dissipative particle dynamics), this keeps the terminal velocity of a
+// pushed pair, a_n m_eff/c, for any y: the squeeze-flow mobility, which is
+// what carries the fluid stress, does not depend on dt. The pairs are done
+// one after the other (Gauss-Seidel), each conserving momentum, so the
+// scheme is unconditionally stable; the fluid stress of a half step is that
+// of its impulses, F = J/h. The tangential lubrication (logarithmic in h,
+// ~200 times weaker at hInner) stays explicit.
 #pragma once
 
 #include <Eigen/Core>
@@ -64,6 +84,9 @@ class ForceField {
   LubricationParams lubrication;
   ContactParams contact;
   bool withLubrication = true;
+  /// The normal lubrication force as an implicit pair damper (default) or
+  /// an explicit force
+  bool implicitNormalLubrication = true;
 
   std::vector<double> fx, fy, fz, tx, ty, tz;  ///< totals per particle
 
@@ -81,11 +104,49 @@ class ForceField {
   PairSums compute(const Particles& p, const LeesEdwardsBox& box, NeighbourList& list, double dt,
                    bool withSums = true);
 
+  /// The implicit normal lubrication over a half step h, right after a half
+  /// kick by the forces held here, on the pairs found by the last compute();
+  /// adds the fluid virial and Fig. 4 force bins of these forces to `sums`
+  /// when `withSums`. Does nothing for explicit or no lubrication.
+  ///
+  /// Order: the pairs are grouped by the z slab of particle i, slabs at
+  /// least one interaction range thick, their number a multiple of 3 (or a
+  /// single slab in a thin box). A pair of slab s touches only slabs s-1,
+  /// s, s+1, so the slabs s = c mod 3 of one colour c share no particle and
+  /// run concurrently; the colours run one after the other, and each slab
+  /// takes its pairs in row order. Every particle sees the same sequence of
+  /// updates for any thread count: the velocities do not depend on it.
+  void dampNormalLubrication(Particles& p, double h, PairSums& sums, bool withSums);
+
+  /// The dampers as numbers, slab by slab in sweep order, for checkpoints
+  /// (they carry over from the end of one step into the next)
+  std::vector<double> packDampers() const;
+  void unpackDampers(const std::vector<double>& packed);
+
  private:
   template <bool Lub, bool Sums>
   PairSums computeImpl(const Particles& p, const LeesEdwardsBox& box, NeighbourList& list,
                        double dt);
   std::vector<std::vector<double>> buffers_;  ///< per thread: 6 N
+
+  /// A lubricated pair for the implicit normal damper
+  struct Damper {
+    std::uint32_t i, j;
+    double c;         ///< resistance of eq. 1a
+    double dvx;       ///< image velocity of j
+    double r;         ///< centre distance
+    Vec3 n;           ///< unit vector j -> i
+    Vec3 tangential;  ///< tangential lubrication force on i (sampled steps)
+    double decay;     ///< exp(-y) for the half step forStep
+    double gain;      ///< h (phi1(y) - exp(-y))
+    double forStep;   ///< the h decay and gain are for (0: not yet)
+  };
+  /// The dampers of one z slab found by one thread, on a cache line of its own
+  struct alignas(64) DamperSlab {
+    std::vector<Damper> dampers;
+  };
+  std::vector<std::vector<DamperSlab>> dampers_;  ///< [thread][slab], in row order
+  int slabs_ = 1;                                 ///< z slabs of the damper sweep
 };
 
 }  // namespace demShear

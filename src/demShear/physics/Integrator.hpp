@@ -1,20 +1,28 @@
 // Velocity Verlet (kick-drift-kick) for translation and rotation, in the lab
 // frame with Lees-Edwards boundaries: the shear is imposed by the moving
 // images only (no thermostat, no SLLOD term), as with LAMMPS's fix deform
-// remap v. Velocity-dependent forces see the half-step velocities.
+// remap v. Velocity-dependent forces see the half-step velocities. With the
+// implicit normal lubrication (the default, see ForceField.hpp) each half
+// kick is followed by the pairwise exact dampers over that half step:
+// kick, damp, drift, forces, kick, damp.
 //
-// Time step: dt = safety * min( sqrt(m_eff/kn), m_eff/c_max ), with m_eff
-// the reduced mass of two small spheres, sqrt(m_eff/kn) the contact time
-// scale (a collision lasts pi of it) and m_eff/c_max the relaxation time of
-// the stiffest lubrication damper, c_max = 3 pi etaF d_ij^2/(2 hInner d_ij).
-// The default safety 0.1 resolves a collision with ~30 steps and keeps
-// c_max dt/m_eff = 0.1, well inside the explicit limit of 2.
+// Time step: dt = safety * min(sqrt(m_eff/kn), t_lub), with m_eff the
+// reduced mass of two small spheres and sqrt(m_eff/kn) the contact time
+// scale (a collision lasts pi of it). t_lub is the relaxation time of the
+// stiffest explicit lubrication damper:
+//   explicit normal lubrication: m_eff/c_max, c_max = 3 pi etaF d_ij/(2 hInner);
+//   implicit normal lubrication: (2/7) m_eff/c_t,max, the tangential
+//     resistance of eq. 1b at hInner acting on the sliding velocity, whose
+//     inertia (translation and rotation of two solid spheres) is (2/7) m_eff.
+// The default safety 0.1 resolves a collision with ~30 steps and keeps each
+// explicit damper at c dt/m <= 0.1, well inside the explicit limit of 2.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 
 #include "../state/Box.hpp"
+#include "../state/NeighbourList.hpp"
 #include "../state/Particles.hpp"
 #include "ForceField.hpp"
 
@@ -28,15 +36,35 @@ inline double stableTimeStep(const Particles& p, const ForceField& ff, double sa
   const double mEff = 0.5 * m;
   double t = std::sqrt(mEff / ff.contact.kn);
   if (ff.withLubrication && ff.lubrication.etaF > 0.0) {
-    const double dij = 0.5 * d;
-    const double cMax = 1.5 * M_PI * ff.lubrication.etaF * dij * dij / (ff.lubrication.hInner * dij);
-    t = std::min(t, mEff / cMax);
+    const PairGeometry g = pairGeometry(Vec3(d, 0.0, 0.0), aMin, aMin);  // touching: h -> hInner d_ij
+    if (ff.implicitNormalLubrication) {
+      const PairForce f = lubrication(ff.lubrication, g, Vec3::Zero(), Vec3(0.0, 1.0, 0.0));
+      t = std::min(t, (2.0 / 7.0) * mEff / f.tangential.norm());
+    } else {
+      t = std::min(t, mEff / normalLubricationCoefficient(ff.lubrication, g));
+    }
   }
   return safety * t;
 }
 
 struct Integrator {
   double dt = 1e-3;
+
+  /// One full step; the pair sums (stress, fabric) of its forces, filled
+  /// only when `withSums`. Assumes ff holds the forces of the current state.
+  PairSums step(Particles& p, LeesEdwardsBox& box, NeighbourList& list, ForceField& ff,
+                bool withSums) const {
+    PairSums unused;
+    kick(p, ff);
+    ff.dampNormalLubrication(p, 0.5 * dt, unused, false);
+    drift(p, box);
+    if (list.needsRebuild(p, box, dt)) list.build(p, box);
+    PairSums sums = ff.compute(p, box, list, dt, withSums);
+    kick(p, ff);
+    // the sampled stress: the normal lubrication of this half step
+    ff.dampNormalLubrication(p, 0.5 * dt, sums, withSums);
+    return sums;
+  }
 
   void kick(Particles& p, const ForceField& f) const {
     const double h = 0.5 * dt;

@@ -82,13 +82,18 @@ inline bool lubricationActs(const LubricationParams& p, const PairGeometry& g) n
   return g.h < p.hOuter * g.dij;
 }
 
+/// Resistance of the normal lubrication force, eq. 1a: F_n = -c (dv.n) n
+inline double normalLubricationCoefficient(const LubricationParams& p, const PairGeometry& g) noexcept {
+  const double h = std::fmax(g.h, p.hInner * g.dij);
+  return 1.5 * M_PI * p.etaF * g.dij * g.dij / h;
+}
+
 /// Normal and tangential lubrication, eqs. 1a and 1b.
 inline PairForce lubrication(const LubricationParams& p, const PairGeometry& g, const Vec3& dv,
                              const Vec3& vt) noexcept {
   PairForce f;
   const double h = std::fmax(g.h, p.hInner * g.dij);
-  const double cn = 1.5 * M_PI * p.etaF * g.dij * g.dij / h;
-  f.normal = -cn * dv.dot(g.n) * g.n;
+  f.normal = -normalLubricationCoefficient(p, g) * dv.dot(g.n) * g.n;
   const double di = 2.0 * g.ai, dj = 2.0 * g.aj, s = di + dj;
   const double q = (di - dj) / s;
   const double ct = 0.8 * M_PI * p.etaF * g.dij * (1.0 + g.dij / s + q * q) * std::log(g.dij / h);

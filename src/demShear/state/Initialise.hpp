@@ -8,6 +8,7 @@
 // contact springs carry it from there. Reproducible from the seed.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -26,6 +27,27 @@ inline double uniform01(std::mt19937_64& g) { return double(g() >> 11) * 0x1.0p-
 struct InitialState {
   double maxOverlap = 0.0;  ///< largest overlap left [d]
 };
+
+/// Number the particles cell by cell (cells of about 2 d, z, y, x order):
+/// neighbours sit close in memory, and the threads' row ranges of the force
+/// loop each hold a slab of the box with both sizes mixed (numbered by size,
+/// the rows of the large spheres, with more interacting pairs, would fall to
+/// one thread).
+inline void sortSpatially(Particles& p, const LeesEdwardsBox& box) {
+  const std::size_t n = p.size();
+  const int nx = std::max(1, int(box.L.x() / 2.0)), ny = std::max(1, int(box.L.y() / 2.0)),
+            nz = std::max(1, int(box.L.z() / 2.0));
+  std::vector<std::size_t> cell(n), order(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int cx = std::min(nx - 1, int(p.x[i] / box.L.x() * nx));
+    const int cy = std::min(ny - 1, int(p.y[i] / box.L.y() * ny));
+    const int cz = std::min(nz - 1, int(p.z[i] / box.L.z() * nz));
+    cell[i] = (std::size_t(cz) * ny + cy) * nx + cx;
+    order[i] = i;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cell[a] < cell[b]; });
+  p.permute(order);
+}
 
 inline InitialState initialise(Particles& p, LeesEdwardsBox& box, std::size_t n, double phi,
                                double sizeRatio, std::uint64_t seed) {
@@ -98,6 +120,7 @@ inline InitialState initialise(Particles& p, LeesEdwardsBox& box, std::size_t n,
     if (scale >= 1.0) break;
   }
   p.radius = target;
+  sortSpatially(p, box);
   return {maxOverlap};
 }
 

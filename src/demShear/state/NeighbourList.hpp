@@ -37,6 +37,13 @@ namespace demShear {
 class NeighbourList {
  public:
   std::vector<std::uint32_t> rowStart;  ///< pairs of i: [rowStart[i], rowStart[i+1])
+  /// Estimated work before row i (cumulative): each listed pair counts 1,
+  /// each pair within its interaction range at the build kInteractingWork
+  /// more. The force loop splits the rows between threads by it: rows of
+  /// large spheres hold more interacting pairs per listed pair than rows of
+  /// small ones, so the pair count alone balances badly.
+  std::vector<double> workStart;
+  static constexpr double kInteractingWork = 5.0;
   std::vector<std::uint32_t> partner;   ///< j of each pair
   std::vector<double> hx, hy, hz;       ///< tangential spring history of each pair
 
@@ -96,6 +103,7 @@ class NeighbourList {
     const bool haveOld = oldStart.size() == n + 1;
 
     rowStart.assign(n + 1, 0);
+    workStart.assign(n + 1, 0.0);
     partner.clear();
     hx.clear();
     hy.clear();
@@ -128,6 +136,7 @@ class NeighbourList {
       std::sort(cells.begin(), cells.end());
       cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
       row.clear();
+      std::size_t interacting = 0;
       for (std::size_t c : cells) {
         for (std::uint32_t k = cellStart[c]; k < cellStart[c + 1]; ++k) {
           const std::uint32_t j = cellItems[k];
@@ -137,7 +146,9 @@ class NeighbourList {
           box.minimumImage(ri, p.position(j), rij, dvx, offset);
           const double ai = p.radius[i], aj = p.radius[j];
           const double rij2 = ai + aj + gapFactor * 2.0 * ai * aj / (ai + aj) + skin;
-          if (rij.squaredNorm() < rij2 * rij2) row.push_back(j);
+          const double r2 = rij.squaredNorm();
+          if (r2 < rij2 * rij2) row.push_back(j);
+          if (r2 < (rij2 - skin) * (rij2 - skin)) ++interacting;
         }
       }
       std::sort(row.begin(), row.end());
@@ -159,6 +170,7 @@ class NeighbourList {
         hz.push_back(h2);
       }
       rowStart[i + 1] = std::uint32_t(partner.size());
+      workStart[i + 1] = workStart[i] + double(row.size()) + kInteractingWork * double(interacting);
     }
     markBuilt(p, box);
     ++builds;

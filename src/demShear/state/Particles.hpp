@@ -38,6 +38,14 @@ struct Particles {
     inertia[i] = mass[i] * d * d / 10.0;
   }
 
+  /// Reorder: particle k becomes the old particle order[k]
+  void permute(const std::vector<std::size_t>& order) {
+    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &radius, &mass, &inertia}) {
+      std::vector<double> old(*v);
+      for (std::size_t k = 0; k < order.size(); ++k) (*v)[k] = old[order[k]];
+    }
+  }
+
   double solidVolume() const {
     double v = 0.0;
     for (double a : radius) v += 4.0 / 3.0 * M_PI * a * a * a;
