@@ -1,5 +1,7 @@
 #include "Sweep.hpp"
 
+#include "Ranks.hpp"
+
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -102,15 +104,25 @@ std::string runSweep(const SweepConfig& s, bool progress) {
           points.push_back({p, g, e, seed, s.output + "/points/" + pointName(p, g, e, seed)});
   fs::create_directories(s.output + "/points");
 
-  unsigned jobs = s.jobs > 0 ? unsigned(s.jobs) : std::max(1u, std::thread::hardware_concurrency());
+  // MPI ranks (if any) take the points round robin; within a rank, `jobs`
+  // threads take them one after the other. Each point is a one-thread run,
+  // so its result does not depend on who ran it.
+  const int rank = Ranks::rank(), ranks = Ranks::size();
+  std::vector<std::size_t> mine;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (int(k % std::size_t(ranks)) == rank) mine.push_back(k);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  unsigned jobs = s.jobs > 0 ? unsigned(s.jobs) : std::max(1u, cores / unsigned(Ranks::localSize()));
+  char who[32] = "";
+  if (ranks > 1) std::snprintf(who, sizeof who, " rank %d/%d", rank, ranks);
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex printMutex;
   std::vector<std::string> errors;
   auto worker = [&] {
     for (;;) {
-      const std::size_t k = next++;
-      if (k >= points.size()) return;
-      const Point& pt = points[k];
+      const std::size_t m = next++;
+      if (m >= mine.size()) return;
+      const Point& pt = points[mine[m]];
       try {
         if (!fs::exists(pt.dir + "/summary.json")) {
           RunConfig c = s.base;
@@ -130,7 +142,7 @@ std::string runSweep(const SweepConfig& s, bool progress) {
         const std::size_t n = ++done;
         if (progress) {
           std::lock_guard<std::mutex> lock(printMutex);
-          std::fprintf(stderr, "sweep: %zu/%zu points done (%s)\n", n, points.size(), pt.dir.c_str());
+          std::fprintf(stderr, "sweep%s: %zu/%zu points done (%s)\n", who, n, mine.size(), pt.dir.c_str());
         }
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(printMutex);
@@ -141,11 +153,15 @@ std::string runSweep(const SweepConfig& s, bool progress) {
   std::vector<std::thread> pool;
   for (unsigned t = 0; t < jobs; ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
-  if (!errors.empty()) {
+  // every rank waits here for the others
+  const long failed = Ranks::sumOverRanks(long(errors.size()));
+  if (failed > 0) {
     std::string all;
     for (const auto& e : errors) all += "\n  " + e;
-    throw std::runtime_error("sweep: points failed:" + all);
+    if (errors.empty()) all = " (on other ranks)";
+    throw std::runtime_error("sweep" + std::string(who) + ": " + std::to_string(failed) + " points failed:" + all);
   }
+  if (rank != 0) return "";  // rank 0 gathers the table
 
   // gather: mean over seeds; error from the seeds' scatter and their own
   // block errors, whichever is larger

@@ -16,6 +16,12 @@
 // Resuming: a point whose summary.json exists is skipped; a point with a
 // checkpoint continues from it. A killed sweep loses at most the points in
 // progress since their last checkpoint.
+//
+// MPI: `mpirun -np R demShear sweep FILE` splits the points between the R
+// ranks round robin (the folder must be visible to all of them); jobs = 0
+// then means the node's cores divided by its ranks. Rank 0 writes the
+// table once every rank is done. The points and the table are the same as
+// without MPI.
 #pragma once
 
 #include <cstdint>
@@ -36,7 +42,8 @@ struct SweepConfig {
   void readToml(const std::string& path);
 };
 
-/// Run the missing points and write output/flowcurve.csv; returns the path
+/// Run the missing points (this rank's share) and write output/flowcurve.csv;
+/// returns its path on rank 0 and "" on the other ranks
 std::string runSweep(const SweepConfig& s, bool progress);
 
 }  // namespace demShear

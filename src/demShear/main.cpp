@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "Ranks.hpp"
 #include "Simulation.hpp"
 #include "Sweep.hpp"
 #include "analysis/Fit.hpp"
@@ -50,6 +51,7 @@ BenchResult benchmark(RunConfig c, long steps, int threads) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  Ranks ranks(argc, argv);  // MPI only under mpirun (for sweep)
   CLI::App app{
       "demShear: lubrication-contact DEM of dense non-Brownian suspensions in simple shear\n"
       "(Ness & Sun). Reduced units: small-particle diameter d, density rho and contact\n"
@@ -172,7 +174,8 @@ int main(int argc, char** argv) {
     if (sweep->parsed()) {
       SweepConfig sc;
       sc.readToml(sweepFile);
-      std::printf("%s\n", runSweep(sc, true).c_str());
+      const std::string table = runSweep(sc, true);
+      if (!table.empty()) std::printf("%s\n", table.c_str());
       return 0;
     }
     if (fit->parsed()) {

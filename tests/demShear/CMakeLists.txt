@@ -16,3 +16,11 @@ bad_run(negativeFriction "--friction must be >= 0, got -1" --friction -1)
 bad_run(unknownKey "bad.toml:4: run.strian: unknown key" --config ${CMAKE_CURRENT_SOURCE_DIR}/inputs/bad.toml)
 bad_run(badValueInFile "negative.toml:2: contact.friction must be >= 0, got -1" --config ${CMAKE_CURRENT_SOURCE_DIR}/inputs/negative.toml)
 bad_run(notACheckpoint "--restart .*: not a demShear checkpoint" --restart ${CMAKE_CURRENT_SOURCE_DIR}/inputs/bad.toml)
+
+# Sweeps across MPI ranks: the same table as without MPI
+if(DEMSHEAR_WITH_MPI)
+  add_test(NAME demShear.sweep.mpiRanksGiveTheSameTable
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpiSweep ${ds} ${CMAKE_CURRENT_SOURCE_DIR}/inputs/tinySweep.toml)
+  set_tests_properties(demShear.sweep.mpiRanksGiveTheSameTable PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
