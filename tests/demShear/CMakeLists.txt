@@ -15,6 +15,8 @@ bad_run(negativeViscosity "--eta-hat must be >= 0, got -1" --eta-hat -1)
 bad_run(negativeFriction "--friction must be >= 0, got -1" --friction -1)
 bad_run(unknownKey "bad.toml:4: run.strian: unknown key" --config ${CMAKE_CURRENT_SOURCE_DIR}/inputs/bad.toml)
 bad_run(badValueInFile "negative.toml:2: contact.friction must be >= 0, got -1" --config ${CMAKE_CURRENT_SOURCE_DIR}/inputs/negative.toml)
+bad_run(badNormalLubricationFlag "--normal-lubrication: .*not in \\{implicit,explicit\\}" --normal-lubrication bogus)
+bad_run(badNormalLubricationInFile "badNormal.toml:2: lubrication.normal must be \"implicit\" or \"explicit\", got \"semi-implicit\"" --config ${CMAKE_CURRENT_SOURCE_DIR}/inputs/badNormal.toml)
 bad_run(notACheckpoint "--restart .*: not a demShear checkpoint" --restart ${CMAKE_CURRENT_SOURCE_DIR}/inputs/bad.toml)
 
 # Sweeps across MPI ranks: the same table as without MPI
