@@ -109,14 +109,16 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
         }
         const bool lubricated = Lub && lubricationActs(lubrication, g);
         if (lubricated) {
-          PairForce l = demShear::lubrication(lubrication, g, dv, vt);
+          PairForce l;
           if (implicitNormal) {
             // the normal part is dampNormalLubrication's
+            l.tangential = -tangentialLubricationCoefficient(lubrication, g) * vt;
             const int slab = std::min(slabs_ - 1, int(p.z[i] * slabsPerLength));
             dampers_[t][std::size_t(slab)].dampers.push_back(
                 {std::uint32_t(i), std::uint32_t(j), normalLubricationCoefficient(lubrication, g), dvx,
                  g.r, g.n, Sums ? l.tangential : Vec3::Zero(), 0.0, 0.0, 0.0});
-            l.normal = Vec3::Zero();
+          } else {
+            l = demShear::lubrication(lubrication, g, dv, vt);
           }
           const Vec3 fl = l.force();
           F += fl;
@@ -153,15 +155,20 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
     sums[t] = s;
   }
 
-  // reduce in thread order
-  for (auto* v : {&fx, &fy, &fz, &tx, &ty, &tz}) v->assign(n, 0.0);
+  // reduce in thread order (the same order for every particle and step)
+  std::vector<const double*> base(nThreads);
+  for (int t = 0; t < nThreads; ++t) base[t] = buffers_[t].data();
   std::vector<double>* out[6] = {&fx, &fy, &fz, &tx, &ty, &tz};
-#pragma omp parallel for schedule(static)
-  for (long li = 0; li < long(n); ++li) {
-    for (int c = 0; c < 6; ++c) {
-      double acc = 0.0;
-      for (int t = 0; t < nThreads; ++t) acc += buffers_[t][c * n + li];
-      (*out[c])[li] = acc;
+  for (auto* v : out) v->resize(n);
+#pragma omp parallel num_threads(nThreads)
+  for (int c = 0; c < 6; ++c) {
+    double* o = out[c]->data();
+    const std::size_t off = std::size_t(c) * n;
+#pragma omp for schedule(static) nowait
+    for (long li = 0; li < long(n); ++li) {
+      double acc = base[0][off + li];
+      for (int t = 1; t < nThreads; ++t) acc += base[t][off + li];
+      o[li] = acc;
     }
   }
   PairSums total;

@@ -23,6 +23,7 @@
 // motion, F_i = -c (v_i - v_j).n n for the normal part.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "../state/Box.hpp"
@@ -52,7 +53,7 @@ struct PairGeometry {
 inline PairGeometry pairGeometry(const Vec3& rij, double ai, double aj) noexcept {
   PairGeometry g;
   g.r = rij.norm();
-  g.n = rij / g.r;
+  g.n = rij * (1.0 / g.r);
   g.ai = ai;
   g.aj = aj;
   g.h = g.r - ai - aj;
@@ -84,20 +85,24 @@ inline bool lubricationActs(const LubricationParams& p, const PairGeometry& g) n
 
 /// Resistance of the normal lubrication force, eq. 1a: F_n = -c (dv.n) n
 inline double normalLubricationCoefficient(const LubricationParams& p, const PairGeometry& g) noexcept {
-  const double h = std::fmax(g.h, p.hInner * g.dij);
+  const double h = std::max(g.h, p.hInner * g.dij);
   return 1.5 * M_PI * p.etaF * g.dij * g.dij / h;
+}
+
+/// Resistance of the tangential lubrication force, eq. 1b: F_t = -c_t v_t
+inline double tangentialLubricationCoefficient(const LubricationParams& p, const PairGeometry& g) noexcept {
+  const double h = std::max(g.h, p.hInner * g.dij);
+  const double di = 2.0 * g.ai, dj = 2.0 * g.aj, is = 1.0 / (di + dj);
+  const double q = (di - dj) * is;
+  return 0.8 * M_PI * p.etaF * g.dij * (1.0 + g.dij * is + q * q) * std::log(g.dij / h);
 }
 
 /// Normal and tangential lubrication, eqs. 1a and 1b.
 inline PairForce lubrication(const LubricationParams& p, const PairGeometry& g, const Vec3& dv,
                              const Vec3& vt) noexcept {
   PairForce f;
-  const double h = std::fmax(g.h, p.hInner * g.dij);
   f.normal = -normalLubricationCoefficient(p, g) * dv.dot(g.n) * g.n;
-  const double di = 2.0 * g.ai, dj = 2.0 * g.aj, s = di + dj;
-  const double q = (di - dj) / s;
-  const double ct = 0.8 * M_PI * p.etaF * g.dij * (1.0 + g.dij / s + q * q) * std::log(g.dij / h);
-  f.tangential = -ct * vt;
+  f.tangential = -tangentialLubricationCoefficient(p, g) * vt;
   return f;
 }
 
