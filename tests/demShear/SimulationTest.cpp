@@ -225,6 +225,47 @@ TEST(Correlation, UniformMotionIsFullyCorrelated) {
   EXPECT_GT(pairs, 100);
 }
 
+TEST(Correlation, CellSearchFindsEveryPairOfTheShearedBox) {
+  // random velocities in a sheared box with a non-trivial offset, against
+  // the sum over all N(N-1)/2 pairs; rCap below half the box so that the
+  // cells are smaller than the box
+  Particles p;
+  const std::size_t n = 400;
+  p.resize(n);
+  LeesEdwardsBox box;
+  box.L = Vec3(13, 12, 14);
+  box.strain = 0.37;
+  std::mt19937_64 g(5);
+  std::vector<double> v(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    p.x[i] = box.L.x() * uniform01(g);
+    p.y[i] = box.L.y() * uniform01(g);
+    p.z[i] = box.L.z() * uniform01(g);
+    for (int k = 0; k < 3; ++k) v[3 * i + k] = uniform01(g) - 0.5;
+  }
+  const double dr = 0.25, rCap = 3.0;
+  const Correlation corr = velocityCorrelation(p, box, v, dr, rCap);
+  std::vector<double> c(corr.r.size(), 0.0);
+  std::vector<long> count(corr.r.size(), 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      Vec3 rij;
+      double dvx;
+      box.minimumImage(p.position(i), p.position(j), rij, dvx);
+      const std::size_t b = std::size_t(rij.norm() / dr);
+      if (b >= c.size()) continue;
+      c[b] += v[3 * i] * v[3 * j] + v[3 * i + 1] * v[3 * j + 1] + v[3 * i + 2] * v[3 * j + 2];
+      ++count[b];
+    }
+  ASSERT_EQ(corr.r.size(), std::size_t(rCap / dr));
+  for (std::size_t b = 0; b < c.size(); ++b) {
+    EXPECT_EQ(corr.n[b], count[b]) << "bin " << b;
+    if (count[b] > 0) {
+      EXPECT_NEAR(corr.c[b], c[b] / double(count[b]), 1e-12) << "bin " << b;
+    }
+  }
+}
+
 TEST(RadialDistribution, AnglesFoldIntoHalfACircle) {
   EXPECT_EQ(angleBin(1.0, 0.0), 0);
   EXPECT_EQ(angleBin(0.0, 1.0), kAngleBins / 2);

@@ -7,11 +7,17 @@
 // particle by about 0.5 d on average, as in the paper.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "../state/Box.hpp"
+#include "../state/CellGrid.hpp"
 #include "../state/Particles.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace demShear {
 
@@ -21,11 +27,15 @@ struct Correlation {
   std::vector<long> n;    ///< pairs per bin
 };
 
-/// c(r) over all pairs up to half the smallest box edge, bins of width dr.
-/// vbar holds 3 components per particle.
+/// c(r) over the pairs closer than rMax = min(half the smallest box edge,
+/// rCap), bins of width dr; vbar holds 3 components per particle. The cap
+/// (10 d, several correlation lengths: the paper's xi stay below ~3 d) and
+/// a cell search keep the cost linear in N for large systems. OpenMP over
+/// particles, the bins summed in thread order.
 inline Correlation velocityCorrelation(const Particles& p, const LeesEdwardsBox& box,
-                                       const std::vector<double>& vbar, double dr = 0.25) {
-  const double rMax = 0.5 * box.L.minCoeff();
+                                       const std::vector<double>& vbar, double dr = 0.25,
+                                       double rCap = 10.0) {
+  const double rMax = std::min(0.5 * box.L.minCoeff(), rCap);
   const std::size_t nb = std::size_t(rMax / dr);
   Correlation out;
   out.r.resize(nb);
@@ -33,19 +43,45 @@ inline Correlation velocityCorrelation(const Particles& p, const LeesEdwardsBox&
   out.n.assign(nb, 0);
   for (std::size_t b = 0; b < nb; ++b) out.r[b] = (b + 0.5) * dr;
   const double off = box.offset();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    for (std::size_t j = i + 1; j < p.size(); ++j) {
-      Vec3 rij;
-      double dvx;
-      box.minimumImage(p.position(i), p.position(j), rij, dvx, off);
-      const double d = rij.norm();
-      const std::size_t b = std::size_t(d / dr);
-      if (b >= nb) continue;
-      out.c[b] += vbar[3 * i] * vbar[3 * j] + vbar[3 * i + 1] * vbar[3 * j + 1] +
-                  vbar[3 * i + 2] * vbar[3 * j + 2];
-      ++out.n[b];
+  const CellGrid grid(p, box, rMax);
+  int nThreads = 1;
+#ifdef _OPENMP
+  nThreads = omp_get_max_threads();
+#endif
+  std::vector<std::vector<double>> cs(nThreads, std::vector<double>(nb, 0.0));
+  std::vector<std::vector<long>> ns(nThreads, std::vector<long>(nb, 0));
+#pragma omp parallel num_threads(nThreads)
+  {
+    int t = 0;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+#endif
+    std::vector<std::size_t> cells;
+#pragma omp for schedule(static)
+    for (long li = 0; li < long(p.size()); ++li) {
+      const std::size_t i = std::size_t(li);
+      grid.candidateCells(p.x[i], p.y[i], p.z[i], cells);
+      for (std::size_t cell : cells) {
+        for (const std::uint32_t* k = grid.begin(cell); k != grid.end(cell); ++k) {
+          const std::size_t j = *k;
+          if (j <= i) continue;
+          Vec3 rij;
+          double dvx;
+          box.minimumImage(p.position(i), p.position(j), rij, dvx, off);
+          const std::size_t b = std::size_t(rij.norm() / dr);
+          if (b >= nb) continue;
+          cs[t][b] += vbar[3 * i] * vbar[3 * j] + vbar[3 * i + 1] * vbar[3 * j + 1] +
+                      vbar[3 * i + 2] * vbar[3 * j + 2];
+          ++ns[t][b];
+        }
+      }
     }
   }
+  for (int t = 0; t < nThreads; ++t)
+    for (std::size_t b = 0; b < nb; ++b) {
+      out.c[b] += cs[t][b];
+      out.n[b] += ns[t][b];
+    }
   for (std::size_t b = 0; b < nb; ++b)
     if (out.n[b] > 0) out.c[b] /= double(out.n[b]);
   return out;

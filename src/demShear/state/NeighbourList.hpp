@@ -3,9 +3,8 @@
 // tangential contact history, which survives rebuilds (looked up by the
 // particle ids) and is dropped when the pair leaves the list.
 //
-// Cells across the sheared boundary: the row above (below) the box is the
-// bottom (top) row displaced by +offset (-offset) in x, so the x range of
-// candidate cells there is shifted accordingly (4 cells instead of 3).
+// Candidates come from a CellGrid (cells of the largest range plus the
+// skin, sheared boundary included).
 //
 // Rebuild criterion, for the sheared box. Between builds a pair separation
 // changes by u_i - u_j (the peculiar displacements, velocity minus the
@@ -30,6 +29,7 @@
 #include <vector>
 
 #include "Box.hpp"
+#include "CellGrid.hpp"
 #include "Particles.hpp"
 
 namespace demShear {
@@ -76,26 +76,7 @@ class NeighbourList {
 
   void build(const Particles& p, const LeesEdwardsBox& box) {
     const std::size_t n = p.size();
-    const double range = cutoff + skin;
-    const int nx = std::max(1, int(box.L.x() / range));
-    const int ny = std::max(1, int(box.L.y() / range));
-    const int nz = std::max(1, int(box.L.z() / range));
-    const double cwx = box.L.x() / nx, cwy = box.L.y() / ny, cwz = box.L.z() / nz;
-
-    // bin particles (counting sort: deterministic order)
-    std::vector<int> cellOf(n);
-    std::vector<std::uint32_t> cellStart(std::size_t(nx) * ny * nz + 1, 0);
-    auto cellIndex = [&](int cx, int cy, int cz) { return (std::size_t(cz) * ny + cy) * nx + cx; };
-    for (std::size_t i = 0; i < n; ++i) {
-      const int cx = std::min(nx - 1, int(p.x[i] / cwx));
-      const int cy = std::min(ny - 1, int(p.y[i] / cwy));
-      const int cz = std::min(nz - 1, int(p.z[i] / cwz));
-      cellOf[i] = int(cellIndex(cx, cy, cz));
-      ++cellStart[cellOf[i] + 1];
-    }
-    for (std::size_t c = 0; c + 1 < cellStart.size(); ++c) cellStart[c + 1] += cellStart[c];
-    std::vector<std::uint32_t> cellItems(n), fill(cellStart.begin(), cellStart.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) cellItems[fill[cellOf[i]]++] = std::uint32_t(i);
+    const CellGrid grid(p, box, cutoff + skin);
 
     // old pairs, to carry the contact history over
     const std::vector<std::uint32_t> oldStart = rowStart, oldPartner = partner;
@@ -113,33 +94,12 @@ class NeighbourList {
     std::vector<std::uint32_t> row;
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3 ri = p.position(i);
-      const int cx = std::min(nx - 1, int(p.x[i] / cwx));
-      const int cy = std::min(ny - 1, int(p.y[i] / cwy));
-      const int cz = std::min(nz - 1, int(p.z[i] / cwz));
-      cells.clear();
-      for (int dy = -1; dy <= 1; ++dy) {
-        int yy = cy + dy;
-        double shift = 0.0;  // x displacement of that row's image
-        if (yy < 0) { yy += ny; shift = -offset; }
-        if (yy >= ny) { yy -= ny; shift = offset; }
-        // candidate x cells: images at x_j + shift within [x_i - cwx*1.x, ...]
-        const int lo = int(std::floor(((cx - 1) * cwx - shift) / cwx));
-        const int hi = int(std::floor(((cx + 2) * cwx - shift) / cwx - 1e-12));
-        for (int xx = lo; xx <= hi; ++xx) {
-          const int wx = ((xx % nx) + nx) % nx;
-          for (int dz = -1; dz <= 1; ++dz) {
-            const int wz = ((cz + dz) % nz + nz) % nz;
-            cells.push_back(cellIndex(wx, yy, wz));
-          }
-        }
-      }
-      std::sort(cells.begin(), cells.end());
-      cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+      grid.candidateCells(p.x[i], p.y[i], p.z[i], cells);
       row.clear();
       std::size_t interacting = 0;
       for (std::size_t c : cells) {
-        for (std::uint32_t k = cellStart[c]; k < cellStart[c + 1]; ++k) {
-          const std::uint32_t j = cellItems[k];
+        for (const std::uint32_t* k = grid.begin(c); k != grid.end(c); ++k) {
+          const std::uint32_t j = *k;
           if (j <= i) continue;
           Vec3 rij;
           double dvx;
