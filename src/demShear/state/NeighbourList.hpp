@@ -63,7 +63,10 @@ class NeighbourList {
     if (rowStart.size() != p.size() + 1 || ux_.size() != p.size()) return true;
     double maxd2 = 0.0;
     const double g = box.gammaDot, yc = 0.5 * box.L.y();
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    // every step: on all threads (a maximum does not depend on their order)
+#pragma omp parallel for schedule(static) reduction(max : maxd2)
+    for (long li = 0; li < long(p.size()); ++li) {
+      const std::size_t i = std::size_t(li);
       // peculiar velocity: the affine part is accounted for by the strain term
       ux_[i] += dt * (p.vx[i] - g * (p.y[i] - yc));
       uy_[i] += dt * p.vy[i];
