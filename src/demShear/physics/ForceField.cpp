@@ -116,7 +116,7 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
             const int slab = std::min(slabs_ - 1, int(p.z[i] * slabsPerLength));
             dampers_[t][std::size_t(slab)].dampers.push_back(
                 {std::uint32_t(i), std::uint32_t(j), normalLubricationCoefficient(lubrication, g), dvx,
-                 g.r, g.n, Sums ? l.tangential : Vec3::Zero(), 0.0, 0.0, 0.0});
+                 g.r, g.n, Sums ? l.tangential : Vec3::Zero()});
           } else {
             l = demShear::lubrication(lubrication, g, dv, vt);
           }
@@ -178,32 +178,33 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
 
 void ForceField::dampNormalLubrication(Particles& p, double h, PairSums& sums, bool withSums) {
   if (!withLubrication || !implicitNormalLubrication || dampers_.empty()) return;
-  const int nThreads = int(dampers_.size());
+  int nThreads = 1;
+#ifdef _OPENMP
+  nThreads = omp_get_max_threads();
+#endif
   const int colours = slabs_ >= 3 ? 3 : 1;
-  std::vector<PairSums> part(nThreads);
+  // sums per slab, added in slab order: the same whichever thread did a slab,
+  // so the slabs of a colour can be handed out dynamically (they differ in size)
+  std::vector<PairSums> part(withSums ? std::size_t(slabs_) : 0);
 #pragma omp parallel num_threads(nThreads)
   {
-    int t = 0;
-#ifdef _OPENMP
-    t = omp_get_thread_num();
-#endif
-    PairSums s;
     for (int c = 0; c < colours; ++c) {
       // slabs c, c + 3, ...: no particle in common (implicit barrier after each colour)
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 1)
       for (int k = 0; k < slabs_ / colours; ++k) {
         const std::size_t slab = std::size_t(c + colours * k);
-        for (std::vector<DamperSlab>& segment : dampers_) {  // threads' rows in order
-          for (Damper& d : segment[slab].dampers) {
+        PairSums* s = withSums ? &part[slab] : nullptr;
+        for (const std::vector<DamperSlab>& segment : dampers_) {  // threads' rows in order
+          if (slab >= segment.size()) continue;
+          for (const Damper& d : segment[slab].dampers) {
             const double mi = p.mass[d.i], mj = p.mass[d.j];
             const double mEff = mi * mj / (mi + mj);
-            if (d.forStep != h) {  // first use at this half step: exp(-y), h (phi1(y) - exp(-y))
-              const double y = d.c * h / mEff;
-              const double em1 = std::expm1(-y);
-              d.decay = 1.0 + em1;
-              d.gain = h * (y > 0.0 ? -em1 / y - d.decay : 0.0);
-              d.forStep = h;
-            }
+            // exp(-y) and h (phi1(y) - exp(-y)), y = c h/m_eff (computed here, not
+            // stored: the dampers stay read-only for the sweeping threads)
+            const double y = d.c * h / mEff;
+            const double em1 = std::expm1(-y);
+            const double decay = 1.0 + em1;
+            const double gain = h * (y > 0.0 ? -em1 / y - decay : 0.0);
             const double vn = (p.vx[d.i] - p.vx[d.j] - d.dvx) * d.n.x() +
                               (p.vy[d.i] - p.vy[d.j]) * d.n.y() + (p.vz[d.i] - p.vz[d.j]) * d.n.z();
             // relative normal acceleration by the explicit forces of the kick just made
@@ -211,7 +212,7 @@ void ForceField::dampNormalLubrication(Particles& p, double h, PairSums& sums, b
                               (fy[d.i] / mi - fy[d.j] / mj) * d.n.y() +
                               (fz[d.i] / mi - fz[d.j] / mj) * d.n.z();
             // v -> v exp(-y) + a h (phi1(y) - exp(-y)); J = impulse on i
-            const double J = mEff * (vn * (d.decay - 1.0) + an * d.gain);
+            const double J = mEff * (vn * em1 + an * gain);
             const Vec3 Jn = J * d.n;
             p.vx[d.i] += Jn.x() / mi;
             p.vy[d.i] += Jn.y() / mi;
@@ -219,23 +220,21 @@ void ForceField::dampNormalLubrication(Particles& p, double h, PairSums& sums, b
             p.vx[d.j] -= Jn.x() / mj;
             p.vy[d.j] -= Jn.y() / mj;
             p.vz[d.j] -= Jn.z() / mj;
-            if (withSums) {
+            if (s) {
               const Vec3 F = Jn / h;  // the half step's mean normal lubrication force on i
-              s.fluidVirial += (d.r * d.n) * F.transpose();
-              s.lubByAngle[angleBin(d.n.x(), d.n.y())] += (F + d.tangential).norm();
+              s->fluidVirial += (d.r * d.n) * F.transpose();
+              s->lubByAngle[angleBin(d.n.x(), d.n.y())] += (F + d.tangential).norm();
             }
           }
         }
       }
     }
-    part[t] = s;
   }
-  if (withSums)
-    for (const PairSums& s : part) sums += s;  // in thread order
+  for (const PairSums& s : part) sums += s;  // in slab order
 }
 
 namespace {
-constexpr int kDamperNumbers = 17;
+constexpr int kDamperNumbers = 11;
 }
 
 std::vector<double> ForceField::packDampers() const {
@@ -250,8 +249,7 @@ std::vector<double> ForceField::packDampers() const {
       for (const Damper& d : segment[std::size_t(slab)].dampers) {
         const double v[kDamperNumbers] = {double(d.i), double(d.j), d.c, d.dvx, d.r,
                                           d.n.x(), d.n.y(), d.n.z(), d.tangential.x(),
-                                          d.tangential.y(), d.tangential.z(), d.decay, d.gain,
-                                          d.forStep, 0.0, 0.0, 0.0};
+                                          d.tangential.y(), d.tangential.z()};
         out.insert(out.end(), v, v + kDamperNumbers);
       }
     }
@@ -274,7 +272,7 @@ void ForceField::unpackDampers(const std::vector<double>& packed) {
       if (k + kDamperNumbers > packed.size()) throw std::runtime_error("damper list is truncated");
       const double* v = packed.data() + k;
       list.push_back({std::uint32_t(v[0]), std::uint32_t(v[1]), v[2], v[3], v[4],
-                      Vec3(v[5], v[6], v[7]), Vec3(v[8], v[9], v[10]), v[11], v[12], v[13]});
+                      Vec3(v[5], v[6], v[7]), Vec3(v[8], v[9], v[10])});
     }
   }
 }

@@ -113,9 +113,11 @@ class ForceField {
   /// least one interaction range thick, their number a multiple of 3 (or a
   /// single slab in a thin box). A pair of slab s touches only slabs s-1,
   /// s, s+1, so the slabs s = c mod 3 of one colour c share no particle and
-  /// run concurrently; the colours run one after the other, and each slab
-  /// takes its pairs in row order. Every particle sees the same sequence of
-  /// updates for any thread count: the velocities do not depend on it.
+  /// run concurrently (handed out to the threads as they come free); the
+  /// colours run one after the other, and each slab takes its pairs in row
+  /// order. Every particle sees the same sequence of updates for any thread
+  /// count and the sums are added slab by slab: neither the velocities nor
+  /// the sums depend on which thread took which slab.
   void dampNormalLubrication(Particles& p, double h, PairSums& sums, bool withSums);
 
   /// The dampers as numbers, slab by slab in sweep order, for checkpoints
@@ -137,9 +139,6 @@ class ForceField {
     double r;         ///< centre distance
     Vec3 n;           ///< unit vector j -> i
     Vec3 tangential;  ///< tangential lubrication force on i (sampled steps)
-    double decay;     ///< exp(-y) for the half step forStep
-    double gain;      ///< h (phi1(y) - exp(-y))
-    double forStep;   ///< the h decay and gain are for (0: not yet)
   };
   /// The dampers of one z slab found by one thread, on a cache line of its own
   struct alignas(64) DamperSlab {
