@@ -31,6 +31,7 @@ void RunConfig::readToml(const std::string& path, const std::vector<std::string>
     const char* key;
     char kind;  // d: double, i: integer, b: bool, s: string
     void* member;
+    const char* name = nullptr;  ///< its name in `source` and in messages, if not the key
   };
   const Key keys[] = {
       {"system", "phi", 'd', &phi},
@@ -41,10 +42,10 @@ void RunConfig::readToml(const std::string& path, const std::vector<std::string>
       {"flow", "etaHat", 'd', &etaHat},
       {"contact", "friction", 'd', &friction},
       {"contact", "ktOverKn", 'd', &ktOverKn},
-      {"lubrication", "enabled", 'b', &lubrication},
+      {"lubrication", "enabled", 'b', &lubrication, "lubrication"},
       {"lubrication", "hInner", 'd', &hInner},
       {"lubrication", "hOuter", 'd', &hOuter},
-      {"lubrication", "normal", 's', &normalLubrication},
+      {"lubrication", "normal", 's', &normalLubrication, "normalLubrication"},
       {"run", "strain", 'd', &strain},
       {"run", "transientStrain", 'd', &transientStrain},
       {"run", "dtSafety", 'd', &dtSafety},
@@ -102,8 +103,7 @@ void RunConfig::readToml(const std::string& path, const std::vector<std::string>
           *static_cast<std::string*>(found->member) = *v;
         }
       }
-      source[key == "enabled" ? "lubrication" : key == "normal" ? "normalLubrication" : key] =
-          where(node, path, full);
+      source[found->name ? found->name : key] = where(node, path, full);
     }
   }
 }

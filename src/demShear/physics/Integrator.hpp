@@ -38,8 +38,7 @@ inline double stableTimeStep(const Particles& p, const ForceField& ff, double sa
   if (ff.withLubrication && ff.lubrication.etaF > 0.0) {
     const PairGeometry g = pairGeometry(Vec3(d, 0.0, 0.0), aMin, aMin);  // touching: h -> hInner d_ij
     if (ff.implicitNormalLubrication) {
-      const PairForce f = lubrication(ff.lubrication, g, Vec3::Zero(), Vec3(0.0, 1.0, 0.0));
-      t = std::min(t, (2.0 / 7.0) * mEff / f.tangential.norm());
+      t = std::min(t, (2.0 / 7.0) * mEff / tangentialLubricationCoefficient(ff.lubrication, g));
     } else {
       t = std::min(t, mEff / normalLubricationCoefficient(ff.lubrication, g));
     }

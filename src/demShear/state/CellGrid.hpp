@@ -43,9 +43,8 @@ class CellGrid {
   /// The cells that can hold a particle within `range` of position (x, y, z),
   /// sorted, without duplicates
   void candidateCells(double x, double y, double z, std::vector<std::size_t>& cells) const {
-    const int cx = std::min(nx_ - 1, int(x / cwx_));
-    const int cy = std::min(ny_ - 1, int(y / cwy_));
-    const int cz = std::min(nz_ - 1, int(z / cwz_));
+    int cx, cy, cz;
+    coordinates(x, y, z, cx, cy, cz);
     cells.clear();
     for (int dy = -1; dy <= 1; ++dy) {
       int yy = cy + dy;
@@ -67,6 +66,8 @@ class CellGrid {
     cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   }
 
+  /// Number of cells; the cells are numbered x fastest, then y, then z
+  std::size_t cells() const { return start_.size() - 1; }
   /// The particles of cell c: [begin, end)
   const std::uint32_t* begin(std::size_t c) const { return items_.data() + start_[c]; }
   const std::uint32_t* end(std::size_t c) const { return items_.data() + start_[c + 1]; }
@@ -75,9 +76,15 @@ class CellGrid {
   std::size_t index(int cx, int cy, int cz) const {
     return (std::size_t(cz) * ny_ + cy) * nx_ + cx;
   }
+  void coordinates(double x, double y, double z, int& cx, int& cy, int& cz) const {
+    cx = std::min(nx_ - 1, int(x / cwx_));
+    cy = std::min(ny_ - 1, int(y / cwy_));
+    cz = std::min(nz_ - 1, int(z / cwz_));
+  }
   std::size_t cellOfPosition(double x, double y, double z) const {
-    return index(std::min(nx_ - 1, int(x / cwx_)), std::min(ny_ - 1, int(y / cwy_)),
-                 std::min(nz_ - 1, int(z / cwz_)));
+    int cx, cy, cz;
+    coordinates(x, y, z, cx, cy, cz);
+    return index(cx, cy, cz);
   }
 
   int nx_, ny_, nz_;

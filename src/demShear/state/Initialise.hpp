@@ -16,6 +16,7 @@
 #include <string>
 
 #include "Box.hpp"
+#include "CellGrid.hpp"
 #include "NeighbourList.hpp"
 #include "Particles.hpp"
 
@@ -34,18 +35,10 @@ struct InitialState {
 /// the rows of the large spheres, with more interacting pairs, would fall to
 /// one thread).
 inline void sortSpatially(Particles& p, const LeesEdwardsBox& box) {
-  const std::size_t n = p.size();
-  const int nx = std::max(1, int(box.L.x() / 2.0)), ny = std::max(1, int(box.L.y() / 2.0)),
-            nz = std::max(1, int(box.L.z() / 2.0));
-  std::vector<std::size_t> cell(n), order(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const int cx = std::min(nx - 1, int(p.x[i] / box.L.x() * nx));
-    const int cy = std::min(ny - 1, int(p.y[i] / box.L.y() * ny));
-    const int cz = std::min(nz - 1, int(p.z[i] / box.L.z() * nz));
-    cell[i] = (std::size_t(cz) * ny + cy) * nx + cx;
-    order[i] = i;
-  }
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cell[a] < cell[b]; });
+  const CellGrid grid(p, box, 2.0);
+  std::vector<std::size_t> order;
+  order.reserve(p.size());
+  for (std::size_t c = 0; c < grid.cells(); ++c) order.insert(order.end(), grid.begin(c), grid.end(c));
   p.permute(order);
 }
 

@@ -18,9 +18,8 @@
 // particle crosses the sheared boundary, would rebuild several times as
 // often.) u takes the streaming velocity at the end of the drift, not along
 // it: a difference of order gammaDot vy dt^2 per step, far inside the
-// factor 2 of the criterion. Each
-// pair is listed within its own range plus the skin; `cutoff` (the largest
-// range) only sizes the cells.
+// factor 2 of the criterion. Each pair is listed within its own range plus
+// the skin; `cutoff` (the largest range) only sizes the cells.
 #pragma once
 
 #include <algorithm>
