@@ -38,49 +38,35 @@ struct Pair {
 // m_eff du/dt = -K u/h with K = 3 pi eta d_ij^2/2 integrates to
 // u(h) = u0 + (K/m_eff) ln(h/h0) (u: approach speed): the exact solution of
 // the normal lubrication ODE. Both treatments of the normal force: the
-// explicit force and the implicit pair damper (first order in dt by the
-// splitting, second order explicit).
-namespace {
-
-struct Approach {
-  double u, h, momentum;
-};
-
-Approach approach(bool implicit, double dt, double hEnd) {
-  const double a = 0.5, h0 = 0.02, u0 = 0.05;
-  Pair s(a, a, h0, u0);
-  s.ff.lubrication.etaF = 0.01;
-  s.ff.lubrication.hInner = 1e-4;
-  s.ff.lubrication.hOuter = 0.1;
-  s.ff.contact.friction = 0.0;
-  s.ff.implicitNormalLubrication = implicit;
-  Integrator integ;
-  integ.dt = dt;
-  s.list.build(s.p, s.box);
-  s.ff.compute(s.p, s.box, s.list, 0.0);
-  double h = h0;
-  while (h > hEnd) {
-    integ.step(s.p, s.box, s.list, s.ff, false);
-    h = s.p.x[1] - s.p.x[0] - 2 * a;
-  }
-  return {s.p.vx[0] - s.p.vx[1], h, s.p.mass[0] * s.p.vx[0] + s.p.mass[1] * s.p.vx[1]};
-}
-
-}  // namespace
-
+// explicit force and the implicit pair damper.
 TEST(Lubrication, TwoSpheresApproachAsTheExactODE) {
-  const double a = 0.5, h0 = 0.02, u0 = 0.05, eta = 0.01;
+  const double a = 0.5, h0 = 0.02, u0 = 0.05, eta = 0.01, hEnd = 0.01;
   const double dij = a;  // d_i d_j/(d_i + d_j) with d = 2a
   const double K = 1.5 * M_PI * eta * dij * dij;
   const double mEff = 0.5 * M_PI / 6.0;
   for (bool implicit : {false, true}) {
     SCOPED_TRACE(implicit ? "implicit" : "explicit");
-    const Approach r = approach(implicit, 1e-4, 0.01);
-    const double exact = u0 + K / mEff * std::log(r.h / h0);
+    Pair s(a, a, h0, u0);
+    s.ff.lubrication.etaF = eta;
+    s.ff.lubrication.hInner = 1e-4;
+    s.ff.lubrication.hOuter = 0.1;
+    s.ff.contact.friction = 0.0;
+    s.ff.implicitNormalLubrication = implicit;
+    Integrator integ;
+    integ.dt = 1e-4;
+    s.list.build(s.p, s.box);
+    s.ff.compute(s.p, s.box, s.list, 0.0);
+    double h = h0;
+    while (h > hEnd) {
+      integ.step(s.p, s.box, s.list, s.ff, false);
+      h = s.p.x[1] - s.p.x[0] - 2 * a;
+    }
+    const double u = s.p.vx[0] - s.p.vx[1];
+    const double exact = u0 + K / mEff * std::log(h / h0);
     EXPECT_GT(exact, 0.0);
-    EXPECT_NEAR(r.u / exact, 1.0, 2e-3);
+    EXPECT_NEAR(u / exact, 1.0, 2e-3);
     // momentum is conserved exactly
-    EXPECT_NEAR(r.momentum, 0.0, 1e-15);
+    EXPECT_NEAR(s.p.mass[0] * s.p.vx[0] + s.p.mass[1] * s.p.vx[1], 0.0, 1e-15);
   }
 }
 
