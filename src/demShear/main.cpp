@@ -4,13 +4,14 @@
 //   demShear run [--config FILE] [--phi X] [--gamma-dot-hat X] [--eta-hat X]
 //                [--particles N] [--strain X] [--seed N] [--threads N]
 //                [--friction X] [--no-lubrication] [--output DIR] [--restart FILE]
-//   demShear bench [--steps N] [--particles N]
+//   demShear bench [--steps N] [--particles N] [--repeats N]
 #include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <vector>
 
 #include "Ranks.hpp"
 #include "Simulation.hpp"
@@ -89,6 +90,9 @@ int main(int argc, char** argv) {
   CLI::App* bench = app.add_subcommand("bench", "particle-steps per second, N = 2000, phi = 0.56, gammaDotHat = 1e-3, etaHat = 2.15e-3");
   bench->add_option("--steps", benchSteps, "timed steps per case (default 2000)");
   bench->add_option("--particles", benchN, "particles (default 2000)");
+  int benchRepeats = 3;
+  bench->add_option("--repeats", benchRepeats, "runs per case, the fastest reported (default 3)")
+      ->check(CLI::PositiveNumber);
 
   std::string sweepFile;
   CLI::App* sweep = app.add_subcommand("sweep", "run a grid of state points from a TOML file, write OUTPUT/flowcurve.csv (resumable)");
@@ -272,16 +276,33 @@ int main(int argc, char** argv) {
 #ifdef _OPENMP
       maxThreads = omp_get_num_procs();
 #endif
-      const BenchResult lub1 = benchmark(c, benchSteps, 1);
-      const BenchResult lub2 = maxThreads >= 2 ? benchmark(c, benchSteps, 2) : BenchResult{0, 0, 0};
+      // Each case is timed `repeats` times, the 1- and 2-thread runs in turn, and
+      // the fastest run of each case is reported: on a shared machine other
+      // work only ever slows a run down, so the fastest is the closest to
+      // what the code costs.
       RunConfig expl = c;
       expl.normalLubrication = "explicit";
-      const BenchResult exp1 = benchmark(expl, benchSteps, 1);
       RunConfig dry = c;
       dry.lubrication = false;
-      const BenchResult dry1 = benchmark(dry, benchSteps, 1);
-      std::printf("demShear bench: N = %lld, phi = 0.56, gammaDotHat = 1e-3, etaHat = 2.15e-3, mu_p = 1, %ld steps\n",
-                  static_cast<long long>(benchN), benchSteps);
+      BenchResult lub1{0, 0, 0}, lub2{0, 0, 0}, exp1{0, 0, 0}, dry1{0, 0, 0};
+      auto keepFastest = [](BenchResult& best, const BenchResult& r) {
+        if (r.particleSteps > best.particleSteps) best = r;
+      };
+      std::vector<double> ratios;
+      for (int r = 0; r < benchRepeats; ++r) {
+        const BenchResult one = benchmark(c, benchSteps, 1);
+        keepFastest(lub1, one);
+        if (maxThreads >= 2) {
+          const BenchResult two = benchmark(c, benchSteps, 2);
+          keepFastest(lub2, two);
+          ratios.push_back(two.particleSteps / one.particleSteps);
+        }
+        keepFastest(exp1, benchmark(expl, benchSteps, 1));
+        keepFastest(dry1, benchmark(dry, benchSteps, 1));
+      }
+      std::printf("demShear bench: N = %lld, phi = 0.56, gammaDotHat = 1e-3, etaHat = 2.15e-3, mu_p = 1, %ld steps,\n"
+                  "  fastest of %d runs per case\n",
+                  static_cast<long long>(benchN), benchSteps, benchRepeats);
       std::printf("  %-34s %10s %18s %14s\n", "case", "dt", "particle-steps/s", "strain/hour");
       auto line = [](const char* name, const BenchResult& r, const std::string& note) {
         std::printf("  %-34s %10.3e %18.3e %14.3g  %s\n", name, r.dt, r.particleSteps, r.strainPerHour,
@@ -292,6 +313,11 @@ int main(int argc, char** argv) {
       if (lub2.particleSteps > 0) {
         std::snprintf(buf, sizeof buf, "(%.2fx one thread)", lub2.particleSteps / lub1.particleSteps);
         line("lubricated implicit, 2 threads", lub2, buf);
+      }
+      if (!ratios.empty()) {
+        std::printf("  2 threads / 1 thread, run by run:");
+        for (double q : ratios) std::printf(" %.2fx", q);
+        std::printf("\n");
       }
       std::snprintf(buf, sizeof buf, "(implicit: %.2fx the strain rate of work)", lub1.strainPerHour / exp1.strainPerHour);
       line("lubricated explicit, 1 thread", exp1, buf);

@@ -30,8 +30,12 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
   if (int(buffers_.size()) != nThreads) buffers_.assign(nThreads, {});
   const bool implicitNormal = Lub && implicitNormalLubrication;
   if (implicitNormal) {
-    const int fit = int(box.L.z() / list.cutoff);  // slabs no thinner than the largest range
-    slabs_ = fit >= 3 ? 3 * (fit / 3) : 1;
+    // slabs no thinner than the largest range, three colours, and an even
+    // number of slabs per colour where the box allows it, so that two threads
+    // share each colour evenly (the count follows from the box alone, never
+    // from the thread count: the sweep order must not depend on it)
+    const int perColour = int(box.L.z() / list.cutoff) / 3;
+    slabs_ = perColour >= 1 ? 3 * (perColour >= 2 ? perColour - perColour % 2 : 1) : 1;
     if (int(dampers_.size()) != nThreads) dampers_.assign(nThreads, {});
   }
   const double slabsPerLength = double(slabs_) / box.L.z();
@@ -42,7 +46,8 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
   // half list shrink with i, and rows differ in how many of their pairs
   // interact): fixed between list builds, so each pair is always summed by
   // the same thread in the same order.
-  std::vector<std::size_t> rowBegin(nThreads + 1, n);
+  std::vector<std::size_t>& rowBegin = owned_;
+  rowBegin.assign(std::size_t(nThreads) + 1, n);
   const double work = list.workStart.back();
   for (int t = 0; t < nThreads; ++t) {
     const double target = work * double(t) / double(nThreads);
@@ -51,14 +56,24 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
   }
   rowBegin[nThreads] = n;
 
+  // Per-thread force buffers: fx | fy | fz | tx | ty | tz, then one flag per
+  // block of kBlock particles that this thread wrote to. The buffers stay
+  // zero between calls (the reduction clears what it read), so a thread
+  // touches only the blocks of its own rows and of their partners, and the
+  // reduction reads another thread's buffer only where that thread wrote:
+  // with particles numbered by position, each thread's data stays in its
+  // own core's cache.
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  const std::size_t flags = 6 * n;
 #pragma omp parallel num_threads(nThreads)
   {
     int t = 0;
 #ifdef _OPENMP
     t = omp_get_thread_num();
 #endif
-    buffers_[t].assign(6 * n, 0.0);
-    double* f = buffers_[t].data();  // fx | fy | fz | tx | ty | tz
+    if (buffers_[t].size() != flags + blocks + kPad) buffers_[t].assign(flags + blocks + kPad, 0.0);
+    double* f = buffers_[t].data();
+    std::fill(f + flags, f + flags + blocks, 0.0);
     if (implicitNormal) {
       std::vector<DamperSlab>& mine = dampers_[t];
       if (int(mine.size()) != slabs_) mine.assign(std::size_t(slabs_), {});
@@ -68,6 +83,7 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
 
     for (std::size_t i = rowBegin[t]; i < rowBegin[t + 1]; ++i) {
       const Vec3 ri = p.position(i), vi = p.velocity(i), wi = p.spin(i);
+      f[flags + i / kBlock] = 1.0;
       for (std::uint32_t k = list.rowStart[i]; k < list.rowStart[i + 1]; ++k) {
         const std::size_t j = list.partner[k];
         Vec3 rij;
@@ -138,6 +154,7 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
           const double wx = dv.x() - box.gammaDot * rij.y(), wy = dv.y();
           s.relVelByAngle[angleBin(wx, wy)] += std::hypot(wx, wy);
         }
+        f[flags + j / kBlock] = 1.0;
         f[i] += F.x();
         f[n + i] += F.y();
         f[2 * n + i] += F.z();
@@ -155,20 +172,30 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
     sums[t] = s;
   }
 
-  // reduce in thread order (the same order for every particle and step)
-  std::vector<const double*> base(nThreads);
+  // reduce in thread order (the same order for every particle and step),
+  // each thread its own rows, clearing what it read
+  std::vector<double*> base(nThreads);
   for (int t = 0; t < nThreads; ++t) base[t] = buffers_[t].data();
   std::vector<double>* out[6] = {&fx, &fy, &fz, &tx, &ty, &tz};
   for (auto* v : out) v->resize(n);
 #pragma omp parallel num_threads(nThreads)
-  for (int c = 0; c < 6; ++c) {
-    double* o = out[c]->data();
-    const std::size_t off = std::size_t(c) * n;
-#pragma omp for schedule(static) nowait
-    for (long li = 0; li < long(n); ++li) {
-      double acc = base[0][off + li];
-      for (int t = 1; t < nThreads; ++t) acc += base[t][off + li];
-      o[li] = acc;
+  {
+    int t = 0;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+#endif
+    for (int c = 0; c < 6; ++c) {
+      double* o = out[c]->data();
+      const std::size_t off = std::size_t(c) * n;
+      for (std::size_t i = rowBegin[t]; i < rowBegin[t + 1]; ++i) {
+        double acc = 0.0;
+        for (int u = 0; u < nThreads; ++u) {
+          if (base[u][flags + i / kBlock] == 0.0) continue;
+          acc += base[u][off + i];
+          base[u][off + i] = 0.0;
+        }
+        o[i] = acc;
+      }
     }
   }
   PairSums total;
@@ -183,14 +210,18 @@ void ForceField::dampNormalLubrication(Particles& p, double h, PairSums& sums, b
   nThreads = omp_get_max_threads();
 #endif
   const int colours = slabs_ >= 3 ? 3 : 1;
-  // sums per slab, added in slab order: the same whichever thread did a slab,
-  // so the slabs of a colour can be handed out dynamically (they differ in size)
+  // Sums per slab, added in slab order: the same whichever thread did a slab.
+  // The slabs of a colour are split in z order (static): a thread sweeps the
+  // slabs of its own z range, where, the particles being numbered by
+  // position, its rows built the dampers and its kicks move the particles, so
+  // the dampers and velocities stay in its core's cache. (Handing the slabs
+  // out dynamically was 1.2-1.5x slower on 2 threads here.)
   std::vector<PairSums> part(withSums ? std::size_t(slabs_) : 0);
 #pragma omp parallel num_threads(nThreads)
   {
     for (int c = 0; c < colours; ++c) {
       // slabs c, c + 3, ...: no particle in common (implicit barrier after each colour)
-#pragma omp for schedule(dynamic, 1)
+#pragma omp for schedule(static)
       for (int k = 0; k < slabs_ / colours; ++k) {
         const std::size_t slab = std::size_t(c + colours * k);
         PairSums* s = withSums ? &part[slab] : nullptr;

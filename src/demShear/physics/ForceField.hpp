@@ -27,6 +27,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "../state/Box.hpp"
@@ -110,15 +111,27 @@ class ForceField {
   /// when `withSums`. Does nothing for explicit or no lubrication.
   ///
   /// Order: the pairs are grouped by the z slab of particle i, slabs at
-  /// least one interaction range thick, their number a multiple of 3 (or a
-  /// single slab in a thin box). A pair of slab s touches only slabs s-1,
+  /// least one interaction range thick, their number 3 times an even number
+  /// where the box is thick enough (so two threads share each colour evenly),
+  /// else 3, or a single slab in a thin box. A pair of slab s touches only slabs s-1,
   /// s, s+1, so the slabs s = c mod 3 of one colour c share no particle and
-  /// run concurrently (handed out to the threads as they come free); the
+  /// run concurrently (each thread the slabs of its own z range); the
   /// colours run one after the other, and each slab takes its pairs in row
   /// order. Every particle sees the same sequence of updates for any thread
   /// count and the sums are added slab by slab: neither the velocities nor
   /// the sums depend on which thread took which slab.
   void dampNormalLubrication(Particles& p, double h, PairSums& sums, bool withSums);
+
+  /// The particles [begin, end) of thread t of `threads` (its rows in the
+  /// last compute(), the particles whose forces it summed; an even split
+  /// before the first compute or for another thread count). The integrator
+  /// moves each particle on the thread that owns it, so that a particle's
+  /// data stays in one core's cache from step to step.
+  std::pair<std::size_t, std::size_t> ownedParticles(int t, int threads, std::size_t n) const {
+    if (owned_.size() == std::size_t(threads) + 1 && owned_.back() == n)
+      return {owned_[std::size_t(t)], owned_[std::size_t(t) + 1]};
+    return {n * std::size_t(t) / std::size_t(threads), n * std::size_t(t + 1) / std::size_t(threads)};
+  }
 
   /// The dampers as numbers, slab by slab in sweep order, for checkpoints
   /// (they carry over from the end of one step into the next)
@@ -129,7 +142,10 @@ class ForceField {
   template <bool Lub, bool Sums>
   PairSums computeImpl(const Particles& p, const LeesEdwardsBox& box, NeighbourList& list,
                        double dt);
-  std::vector<std::vector<double>> buffers_;  ///< per thread: 6 N
+  static constexpr std::size_t kBlock = 64;  ///< particles per written-to flag
+  static constexpr std::size_t kPad = 8;     ///< a cache line after the flags
+  std::vector<std::vector<double>> buffers_;  ///< per thread: 6 N forces, N/kBlock flags, kPad
+  std::vector<std::size_t> owned_;            ///< rows of each thread in the last compute()
 
   /// A lubricated pair for the implicit normal damper
   struct Damper {

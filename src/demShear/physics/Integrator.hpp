@@ -26,6 +26,10 @@
 #include "../state/Particles.hpp"
 #include "ForceField.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace demShear {
 
 inline double stableTimeStep(const Particles& p, const ForceField& ff, double safety) {
@@ -56,7 +60,7 @@ struct Integrator {
     PairSums unused;
     kick(p, ff);
     ff.dampNormalLubrication(p, 0.5 * dt, unused, false);
-    drift(p, box);
+    drift(p, box, ff);
     if (list.needsRebuild(p, box, dt)) list.build(p, box);
     PairSums sums = ff.compute(p, box, list, dt, withSums);
     kick(p, ff);
@@ -67,10 +71,7 @@ struct Integrator {
 
   void kick(Particles& p, const ForceField& f) const {
     const double h = 0.5 * dt;
-    const std::size_t n = p.size();
-#pragma omp parallel for schedule(static)
-    for (long li = 0; li < long(n); ++li) {
-      const std::size_t i = std::size_t(li);
+    forOwned(p, f, [&](std::size_t i) {
       const double im = h / p.mass[i], iI = h / p.inertia[i];
       p.vx[i] += im * f.fx[i];
       p.vy[i] += im * f.fy[i];
@@ -78,20 +79,34 @@ struct Integrator {
       p.wx[i] += iI * f.tx[i];
       p.wy[i] += iI * f.ty[i];
       p.wz[i] += iI * f.tz[i];
-    }
+    });
   }
 
-  void drift(Particles& p, LeesEdwardsBox& box) const {
+  void drift(Particles& p, LeesEdwardsBox& box, const ForceField& f) const {
     box.strain += box.gammaDot * dt;
-    const std::size_t n = p.size();
-#pragma omp parallel for schedule(static)
-    for (long li = 0; li < long(n); ++li) {
-      const std::size_t i = std::size_t(li);
+    forOwned(p, f, [&](std::size_t i) {
       Vec3 r(p.x[i] + dt * p.vx[i], p.y[i] + dt * p.vy[i], p.z[i] + dt * p.vz[i]);
       box.wrap(r, p.vx[i]);
       p.x[i] = r.x();
       p.y[i] = r.y();
       p.z[i] = r.z();
+    });
+  }
+
+ private:
+  /// body(i) for every particle, each on the thread that owns it in ff
+  template <class Body>
+  static void forOwned(const Particles& p, const ForceField& ff, Body body) {
+    const std::size_t n = p.size();
+#pragma omp parallel
+    {
+      int t = 0, threads = 1;
+#ifdef _OPENMP
+      t = omp_get_thread_num();
+      threads = omp_get_num_threads();
+#endif
+      const auto [begin, end] = ff.ownedParticles(t, threads, n);
+      for (std::size_t i = begin; i < end; ++i) body(i);
     }
   }
 };
