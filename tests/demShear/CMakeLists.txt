@@ -1,4 +1,11 @@
-add_executable(demShearTests PairForcesTest.cpp BoxTest.cpp NeighbourListTest.cpp SimulationTest.cpp FitTest.cpp)
+# one test file per source file, in the folders of src/demShear
+add_executable(demShearTests
+  state/BoxTest.cpp state/NeighbourListTest.cpp
+  physics/PairForcesTest.cpp physics/ForceFieldThreadsTest.cpp
+  analysis/StressTest.cpp analysis/CorrelationTest.cpp analysis/FitTest.cpp
+  io/CoefficientsFileTest.cpp
+  SimulationTest.cpp SweepTest.cpp)
+target_include_directories(demShearTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(demShearTests PRIVATE demShearCore GTest::gtest_main)
 # ctest runs tests side by side: one OpenMP thread each unless a test sets more
 gtest_discover_tests(demShearTests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)

@@ -2,15 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
+#include <stdexcept>
 
 #include "analysis/Fit.hpp"
-#include "Sweep.hpp"
-#include "io/CoefficientsFile.hpp"
-
-#include <nlohmann/json.hpp>
 
 using namespace demShear;
 
@@ -61,50 +55,7 @@ TEST(Fit, SplitResidualsRecoverTheFluidAndContactPrefactors) {
   EXPECT_NEAR(r.coeffs.alphaHardC / 0.015, 1.0, 1e-5);
 }
 
-TEST(Fit, CoefficientFileRoundTrips) {
-  suspension::NessSunCoefficients c;
-  c.alphaQS = 0.123456789012345;
-  c.stressRatio.law = suspension::StressRatioLaw::Trulsson;
-  const std::string path = (std::filesystem::temp_directory_path() / "demShearCoeffs").string();
-  writeCoefficients(path, c, {{"alphaQS", 0.01}}, "test");
-  const suspension::NessSunCoefficients back = readCoefficients(path);
-  EXPECT_EQ(back.alphaQS, c.alphaQS);
-  EXPECT_EQ(back.betaQS, 2.0 / 3.0);  // written with 17 digits
-  EXPECT_EQ(back.stressRatio.law, suspension::StressRatioLaw::Trulsson);
-  EXPECT_TRUE(std::filesystem::exists(path + ".json"));
-}
-
 TEST(Fit, UnknownCoefficientIsNamed) {
   suspension::NessSunCoefficients c;
   EXPECT_THROW(coefficientRef(c, "alphaHard"), std::runtime_error);
-}
-
-// An ensemble over seeds (a one-point sweep): the table's mean is the mean
-// of the runs' own summaries, and a second call skips the finished runs.
-TEST(Sweep, EnsembleMeanIsTheMeanOfTheSeeds) {
-  SweepConfig s;
-  s.base.particles = 150;
-  s.base.strain = 0.2;
-  s.base.transientStrain = 0.05;
-  s.base.checkpointStrain = 0.0;
-  s.phi = {0.55};
-  s.gammaDotHat = {4e-2};
-  s.etaHat = {2.15e-3};
-  s.seeds = {1, 2};
-  s.jobs = 2;
-  s.output = (std::filesystem::temp_directory_path() / "demShearEnsemble").string();
-  std::filesystem::remove_all(s.output);
-  const std::string table = runSweep(s, false);
-  const std::vector<FlowPoint> rows = readFlowCurve(table);
-  ASSERT_EQ(rows.size(), 1u);
-  double sum = 0.0;
-  for (const auto& entry : std::filesystem::directory_iterator(s.output + "/points")) {
-    std::ifstream in(entry.path() / "summary.json");
-    nlohmann::json j;
-    in >> j;
-    sum += j["sigmaXYHat"]["total"]["mean"].get<double>();
-  }
-  EXPECT_NEAR(rows[0].sigma, sum / 2.0, 1e-9 * std::fabs(sum));  // the table has 10 digits
-  runSweep(s, false);  // resumes: nothing left to run, same table
-  EXPECT_EQ(readFlowCurve(table)[0].sigma, rows[0].sigma);
 }

@@ -6,6 +6,7 @@
 
 #include <random>
 
+#include "../TestSystems.hpp"
 #include "state/Box.hpp"
 #include "state/NeighbourList.hpp"
 #include "state/Particles.hpp"
@@ -47,12 +48,10 @@ TEST(NeighbourList, HoldsEveryPairInRangeUnderStrongShear) {
   box.L = Vec3(7.0, 6.0, 6.5);
   box.gammaDot = 0.5;
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u01(0.0, 1.0), vel(-0.3, 0.3);
+  test::scatter(p, box, rng);
+  std::uniform_real_distribution<double> vel(-0.3, 0.3);
   for (std::size_t i = 0; i < n; ++i) {
     p.setRadius(i, i % 2 ? 0.5 : 0.7);
-    p.x[i] = box.L.x() * u01(rng);
-    p.y[i] = box.L.y() * u01(rng);
-    p.z[i] = box.L.z() * u01(rng);
     // peculiar velocity plus streaming: free flight crosses the boundaries
     p.vx[i] = box.streaming(p.y[i]) + vel(rng);
     p.vy[i] = vel(rng);

@@ -1,0 +1,86 @@
+// The velocity correlation of eq. 5 and its exponential fit (Fig. 6).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "../TestSystems.hpp"
+#include "analysis/Correlation.hpp"
+
+using namespace demShear;
+
+TEST(Correlation, ExponentialFitRecoversTheLength) {
+  std::vector<double> r, c;
+  for (int b = 0; b < 30; ++b) {
+    r.push_back(0.125 + 0.25 * b);
+    c.push_back(3.0 * std::exp(-r.back() / 1.7));
+  }
+  EXPECT_NEAR(correlationLength(r, c), 1.7, 1e-12);
+  // noise past the decay: the fit stops at the first non-positive bin
+  c[20] = -1e-3;
+  EXPECT_NEAR(correlationLength(r, c), 1.7, 1e-12);
+  // no decay: no length
+  std::vector<double> flat(30, 1.0);
+  EXPECT_TRUE(std::isnan(correlationLength(r, flat)));
+}
+
+TEST(Correlation, UniformMotionIsFullyCorrelated) {
+  // every particle with the same velocity: c(r) = |v|^2 in every bin
+  Particles p;
+  p.resize(50);
+  LeesEdwardsBox box;
+  box.L = Vec3(10, 10, 10);
+  std::mt19937_64 g(3);
+  test::scatter(p, box, g);
+  std::vector<double> v(150);
+  for (std::size_t i = 0; i < 50; ++i) {
+    v[3 * i] = 0.3;
+    v[3 * i + 1] = -0.4;
+  }
+  const Correlation corr = velocityCorrelation(p, box, v, 0.5);
+  long pairs = 0;
+  for (std::size_t b = 0; b < corr.r.size(); ++b) {
+    if (corr.n[b] > 0) {
+      EXPECT_NEAR(corr.c[b], 0.25, 1e-15);
+    }
+    pairs += corr.n[b];
+  }
+  EXPECT_GT(pairs, 100);
+}
+
+TEST(Correlation, CellSearchFindsEveryPairOfTheShearedBox) {
+  // random velocities in a sheared box with a non-trivial offset, against
+  // the sum over all N(N-1)/2 pairs; rCap below half the box so that the
+  // cells are smaller than the box
+  Particles p;
+  const std::size_t n = 400;
+  p.resize(n);
+  LeesEdwardsBox box;
+  box.L = Vec3(13, 12, 14);
+  box.strain = 0.37;
+  std::mt19937_64 g(5);
+  test::scatter(p, box, g);
+  std::vector<double> v(3 * n);
+  for (double& vk : v) vk = uniform01(g) - 0.5;
+  const double dr = 0.25, rCap = 3.0;
+  const Correlation corr = velocityCorrelation(p, box, v, dr, rCap);
+  std::vector<double> c(corr.r.size(), 0.0);
+  std::vector<long> count(corr.r.size(), 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      Vec3 rij;
+      double dvx;
+      box.minimumImage(p.position(i), p.position(j), rij, dvx);
+      const std::size_t b = std::size_t(rij.norm() / dr);
+      if (b >= c.size()) continue;
+      c[b] += v[3 * i] * v[3 * j] + v[3 * i + 1] * v[3 * j + 1] + v[3 * i + 2] * v[3 * j + 2];
+      ++count[b];
+    }
+  ASSERT_EQ(corr.r.size(), std::size_t(rCap / dr));
+  for (std::size_t b = 0; b < c.size(); ++b) {
+    EXPECT_EQ(corr.n[b], count[b]) << "bin " << b;
+    if (count[b] > 0) {
+      EXPECT_NEAR(corr.c[b], c[b] / double(count[b]), 1e-12) << "bin " << b;
+    }
+  }
+}

@@ -1,0 +1,87 @@
+// The bulk stress (eqs. 3a-3c) of hand-built configurations, the block
+// average of a synthetic series, and the radial (xy-plane) bins of Fig. 4.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "analysis/BlockAverage.hpp"
+#include "analysis/Stress.hpp"
+#include "physics/ForceField.hpp"
+#include "state/NeighbourList.hpp"
+
+using namespace demShear;
+
+TEST(Stress, HandBuiltContactConfiguration) {
+  // two spheres overlapping by 0.02 along a known direction, at rest
+  Particles p;
+  p.resize(2);
+  p.setRadius(0, 0.5);
+  p.setRadius(1, 0.5);
+  LeesEdwardsBox box;
+  box.L = Vec3(20, 20, 20);
+  const Vec3 n = Vec3(1, 2, 2) / 3.0;
+  const double r = 0.98;
+  p.x[1] = 10; p.y[1] = 10; p.z[1] = 10;
+  p.x[0] = 10 + r * n.x(); p.y[0] = 10 + r * n.y(); p.z[0] = 10 + r * n.z();
+  NeighbourList list;
+  list.cutoff = 1.5;
+  list.build(p, box);
+  ForceField ff;
+  ff.lubrication.etaF = 0.1;  // no relative motion: no lubrication force
+  const PairSums s = ff.compute(p, box, list, 0.0);
+  const StressSample st = stressSample(s, p, box);
+  // sigma = -(1/V) r_ij F_ij with F_ij = kn * 0.02 * n
+  const Mat3 expected = -(r * n) * (0.02 * n).transpose() / 8000.0;
+  EXPECT_NEAR((st.contact - expected).norm(), 0.0, 1e-18);
+  EXPECT_NEAR(StressSample::pressure(st.contact), r * 0.02 / (3 * 8000.0), 1e-18);
+  EXPECT_NEAR(st.fluid.norm(), 0.0, 1e-18);
+  // fabric of one contact: n n - I/3
+  EXPECT_NEAR((fabric(s.contactFabric, s.contacts) - (n * n.transpose() - Mat3::Identity() / 3)).norm(),
+              0.0, 1e-15);
+  EXPECT_EQ(s.contacts, 1);
+  EXPECT_EQ(s.lubricated, 0);
+}
+
+TEST(Stress, KineticStressRemovesTheStreamingVelocity) {
+  Particles p;
+  p.resize(2);
+  p.setRadius(0, 0.5);
+  p.setRadius(1, 0.7);
+  LeesEdwardsBox box;
+  box.L = Vec3(10, 10, 10);
+  box.gammaDot = 0.2;
+  p.y[0] = 2.0;
+  p.y[1] = 9.0;
+  // streaming plus known fluctuations
+  p.vx[0] = box.streaming(2.0) + 0.01;
+  p.vy[0] = -0.02;
+  p.vx[1] = box.streaming(9.0);
+  p.vz[1] = 0.03;
+  const Mat3 k = kineticStress(p, box);
+  EXPECT_NEAR(k(0, 0), -p.mass[0] * 1e-4 / 1000.0, 1e-18);
+  EXPECT_NEAR(k(0, 1), -p.mass[0] * 0.01 * -0.02 / 1000.0, 1e-18);
+  EXPECT_NEAR(k(2, 2), -p.mass[1] * 9e-4 / 1000.0, 1e-18);
+}
+
+TEST(BlockAverage, SyntheticSeries) {
+  // independent samples: the block error matches sigma/sqrt(n)
+  std::mt19937_64 g(7);
+  std::normal_distribution<double> d(3.0, 0.5);
+  std::vector<double> x(100000);
+  for (double& v : x) v = d(g);
+  const MeanError m = blockAverage(x, 20);
+  EXPECT_NEAR(m.mean, 3.0, 5 * 0.5 / std::sqrt(1e5));
+  EXPECT_NEAR(m.error / (0.5 / std::sqrt(1e5)), 1.0, 0.5);
+  EXPECT_TRUE(std::isnan(blockAverage({1.0, 2.0}, 10).error));
+}
+
+TEST(RadialDistribution, AnglesFoldIntoHalfACircle) {
+  EXPECT_EQ(angleBin(1.0, 0.0), 0);
+  EXPECT_EQ(angleBin(0.0, 1.0), kAngleBins / 2);
+  // n and -n are the same pair direction: 225 deg folds onto 45 deg
+  EXPECT_EQ(angleBin(-1.0, -1.0), angleBin(1.0, 1.0));
+  EXPECT_EQ(angleBin(1.0, 1.0), kAngleBins / 4);
+  // the compressive axis of u = gammaDot y x is at 135 deg
+  EXPECT_EQ(angleBin(-1.0, 1.0), 3 * kAngleBins / 4);
+}

@@ -1,0 +1,120 @@
+// The thread split of the force loop and of the implicit damper sweep: the
+// thread count changes the forces only in the order of floating-point sums,
+// and the dampers not at all (every particle sees the same sequence of
+// updates). Three threads: particles split unevenly, partners of one
+// thread's rows in another thread's particles, fewer damper slabs per colour
+// than threads.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "physics/ForceField.hpp"
+#include "physics/Integrator.hpp"
+#include "state/Initialise.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+
+using namespace demShear;
+
+namespace {
+
+struct DenseShear {
+  Particles p;
+  LeesEdwardsBox box;
+  ForceField ff;
+  NeighbourList list;
+  double dt = 0.0;
+  DenseShear() {
+    initialise(p, box, 600, 0.58, 1.4, 11);
+    box.gammaDot = 1e-2;
+    box.strain = 0.3;
+    std::mt19937_64 rng(4);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      p.vx[i] = box.streaming(p.y[i]) + 0.02 * (uniform01(rng) - 0.5);
+      p.vy[i] = 0.02 * (uniform01(rng) - 0.5);
+      p.vz[i] = 0.02 * (uniform01(rng) - 0.5);
+      p.wz[i] = 0.05 * (uniform01(rng) - 0.5);
+    }
+    // squeezed a little: contacts as well as lubricated gaps
+    for (std::size_t i = 0; i < p.size(); ++i) p.setRadius(i, 1.003 * p.radius[i]);
+    ff.withLubrication = true;
+    ff.implicitNormalLubrication = true;
+    ff.lubrication.etaF = 2.15e-3;
+    ff.contact.kt = 2.0 / 7.0;
+    ff.contact.friction = 1.0;
+    dt = stableTimeStep(p, ff, 0.1);
+    list.cutoff = ff.range(0.7);
+    list.gapFactor = ff.gapFactor();
+    list.skin = 0.3;
+    list.build(p, box);
+  }
+};
+
+}  // namespace
+
+TEST(ForceField, ThreadsChangeForcesOnlyByRoundOffAndDampersNotAtAll) {
+  DenseShear one, three;
+  omp_set_num_threads(1);
+  const PairSums s1 = one.ff.compute(one.p, one.box, one.list, one.dt, true);
+  omp_set_num_threads(3);
+  const PairSums s3 = three.ff.compute(three.p, three.box, three.list, three.dt, true);
+  ASSERT_GT(s1.contacts, 50);
+  ASSERT_GT(s1.lubricated, 200);
+  EXPECT_EQ(s3.contacts, s1.contacts);
+  EXPECT_EQ(s3.lubricated, s1.lubricated);
+  double fMax = 0.0;
+  for (double f : one.ff.fx) fMax = std::max(fMax, std::fabs(f));
+  ASSERT_GT(fMax, 0.0);
+  const std::vector<double>* a[6] = {&one.ff.fx, &one.ff.fy, &one.ff.fz, &one.ff.tx, &one.ff.ty, &one.ff.tz};
+  const std::vector<double>* b[6] = {&three.ff.fx, &three.ff.fy, &three.ff.fz,
+                                     &three.ff.tx, &three.ff.ty, &three.ff.tz};
+  for (int c = 0; c < 6; ++c)
+    for (std::size_t i = 0; i < one.p.size(); ++i)
+      ASSERT_NEAR((*b[c])[i], (*a[c])[i], 1e-12 * fMax) << "component " << c << " particle " << i;
+  EXPECT_NEAR((s3.contactVirial - s1.contactVirial).norm(), 0.0, 1e-12 * s1.contactVirial.norm());
+
+  // the same forces in both: the damper sweeps must then agree bit for bit
+  for (int c = 0; c < 6; ++c) *const_cast<std::vector<double>*>(b[c]) = *a[c];
+  const std::vector<double> vyBefore = one.p.vy;
+  PairSums d1, d3;
+  omp_set_num_threads(1);
+  one.ff.dampNormalLubrication(one.p, 0.5 * one.dt, d1, true);
+  omp_set_num_threads(3);
+  three.ff.dampNormalLubrication(three.p, 0.5 * three.dt, d3, true);
+  omp_set_num_threads(omp_get_num_procs());
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < one.p.size(); ++i) {
+    ASSERT_EQ(three.p.vx[i], one.p.vx[i]) << i;
+    ASSERT_EQ(three.p.vy[i], one.p.vy[i]) << i;
+    ASSERT_EQ(three.p.vz[i], one.p.vz[i]) << i;
+    if (one.p.vy[i] != vyBefore[i]) ++moved;
+  }
+  EXPECT_GT(moved, one.p.size() / 2);  // the dampers did act
+  EXPECT_EQ(d3.fluidVirial, d1.fluidVirial);
+}
+
+// Kicks and drifts move each particle on the thread that owns it: with
+// another thread count than the forces were split for, every particle is
+// still moved exactly once.
+TEST(Integrator, EveryParticleMovesOnceWhateverTheThreadSplit) {
+  DenseShear s;
+  omp_set_num_threads(3);
+  s.ff.compute(s.p, s.box, s.list, s.dt, false);
+  const Particles before = s.p;
+  Integrator in;
+  in.dt = s.dt;
+  for (int threads : {3, 2}) {  // as split, then another count
+    omp_set_num_threads(threads);
+    Particles p = before;
+    in.kick(p, s.ff);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      ASSERT_DOUBLE_EQ(p.vx[i], before.vx[i] + 0.5 * s.dt * s.ff.fx[i] / p.mass[i]) << i;
+      ASSERT_DOUBLE_EQ(p.wz[i], before.wz[i] + 0.5 * s.dt * s.ff.tz[i] / p.inertia[i]) << i;
+    }
+  }
+  omp_set_num_threads(omp_get_num_procs());
+}
+#endif
