@@ -10,10 +10,11 @@
 
 namespace demShear::test {
 
-/// Every particle at a uniformly random position in the box, drawn x, y, z
-/// particle by particle from rng (overlaps allowed: for list, cell-search and
-/// correlation checks, not for dynamics)
-inline void scatter(Particles& p, const LeesEdwardsBox& box, std::mt19937_64& rng) {
+/// n particles (radius and mass 0 until set) at uniformly random positions in the
+/// box, drawn x, y, z particle by particle from rng (overlaps allowed: for
+/// list, cell-search and correlation checks, not for dynamics)
+inline void scatter(Particles& p, std::size_t n, const LeesEdwardsBox& box, std::mt19937_64& rng) {
+  p.resize(n);
   for (std::size_t i = 0; i < p.size(); ++i) {
     p.x[i] = box.L.x() * uniform01(rng);
     p.y[i] = box.L.y() * uniform01(rng);

@@ -27,11 +27,10 @@ TEST(Correlation, ExponentialFitRecoversTheLength) {
 TEST(Correlation, UniformMotionIsFullyCorrelated) {
   // every particle with the same velocity: c(r) = |v|^2 in every bin
   Particles p;
-  p.resize(50);
   LeesEdwardsBox box;
   box.L = Vec3(10, 10, 10);
   std::mt19937_64 g(3);
-  test::scatter(p, box, g);
+  test::scatter(p, 50, box, g);
   std::vector<double> v(150);
   for (std::size_t i = 0; i < 50; ++i) {
     v[3 * i] = 0.3;
@@ -54,12 +53,11 @@ TEST(Correlation, CellSearchFindsEveryPairOfTheShearedBox) {
   // cells are smaller than the box
   Particles p;
   const std::size_t n = 400;
-  p.resize(n);
   LeesEdwardsBox box;
   box.L = Vec3(13, 12, 14);
   box.strain = 0.37;
   std::mt19937_64 g(5);
-  test::scatter(p, box, g);
+  test::scatter(p, n, box, g);
   std::vector<double> v(3 * n);
   for (double& vk : v) vk = uniform01(g) - 0.5;
   const double dr = 0.25, rCap = 3.0;

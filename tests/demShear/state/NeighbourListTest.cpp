@@ -43,12 +43,11 @@ bool listed(const NeighbourList& list, std::size_t i, std::size_t j) {
 TEST(NeighbourList, HoldsEveryPairInRangeUnderStrongShear) {
   Particles p;
   const std::size_t n = 400;
-  p.resize(n);
   LeesEdwardsBox box;
   box.L = Vec3(7.0, 6.0, 6.5);
   box.gammaDot = 0.5;
   std::mt19937_64 rng(7);
-  test::scatter(p, box, rng);
+  test::scatter(p, n, box, rng);
   std::uniform_real_distribution<double> vel(-0.3, 0.3);
   for (std::size_t i = 0; i < n; ++i) {
     p.setRadius(i, i % 2 ? 0.5 : 0.7);
