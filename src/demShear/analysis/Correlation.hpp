@@ -42,7 +42,6 @@ inline Correlation velocityCorrelation(const Particles& p, const LeesEdwardsBox&
   out.c.assign(nb, 0.0);
   out.n.assign(nb, 0);
   for (std::size_t b = 0; b < nb; ++b) out.r[b] = (b + 0.5) * dr;
-  const double off = box.offset();
   const CellGrid grid(p, box, rMax);
   int nThreads = 1;
 #ifdef _OPENMP
@@ -60,21 +59,13 @@ inline Correlation velocityCorrelation(const Particles& p, const LeesEdwardsBox&
 #pragma omp for schedule(static)
     for (long li = 0; li < long(p.size()); ++li) {
       const std::size_t i = std::size_t(li);
-      grid.candidateCells(p.x[i], p.y[i], p.z[i], cells);
-      for (std::size_t cell : cells) {
-        for (const std::uint32_t* k = grid.begin(cell); k != grid.end(cell); ++k) {
-          const std::size_t j = *k;
-          if (j <= i) continue;
-          Vec3 rij;
-          double dvx;
-          box.minimumImage(p.position(i), p.position(j), rij, dvx, off);
-          const std::size_t b = std::size_t(rij.norm() / dr);
-          if (b >= nb) continue;
-          cs[t][b] += vbar[3 * i] * vbar[3 * j] + vbar[3 * i + 1] * vbar[3 * j + 1] +
-                      vbar[3 * i + 2] * vbar[3 * j + 2];
-          ++ns[t][b];
-        }
-      }
+      grid.forEachLaterCandidate(p, box, i, cells, [&](std::size_t j, const Vec3& rij) {
+        const std::size_t b = std::size_t(rij.norm() / dr);
+        if (b >= nb) return;
+        cs[t][b] += vbar[3 * i] * vbar[3 * j] + vbar[3 * i + 1] * vbar[3 * j + 1] +
+                    vbar[3 * i + 2] * vbar[3 * j + 2];
+        ++ns[t][b];
+      });
     }
   }
   for (int t = 0; t < nThreads; ++t)

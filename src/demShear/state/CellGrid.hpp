@@ -66,6 +66,25 @@ class CellGrid {
     cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   }
 
+  /// body(j, rij) for every particle j > i of the candidate cells of particle
+  /// i, rij = r_i - r_j its minimum-image separation (box: the one the grid
+  /// was built for); `cells` is scratch space
+  template <class Body>
+  void forEachLaterCandidate(const Particles& p, const LeesEdwardsBox& box, std::size_t i,
+                             std::vector<std::size_t>& cells, Body body) const {
+    const Vec3 ri = p.position(i);
+    candidateCells(p.x[i], p.y[i], p.z[i], cells);
+    for (std::size_t c : cells)
+      for (const std::uint32_t* k = begin(c); k != end(c); ++k) {
+        const std::size_t j = *k;
+        if (j <= i) continue;
+        Vec3 rij;
+        double dvx;
+        box.minimumImage(ri, p.position(j), rij, dvx, offset_);
+        body(j, rij);
+      }
+  }
+
   /// Number of cells; the cells are numbered x fastest, then y, then z
   std::size_t cells() const { return start_.size() - 1; }
   /// The particles of cell c: [begin, end)

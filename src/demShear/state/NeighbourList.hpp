@@ -91,28 +91,18 @@ class NeighbourList {
     hx.clear();
     hy.clear();
     hz.clear();
-    const double offset = box.offset();
     std::vector<std::size_t> cells;
     std::vector<std::uint32_t> row;
     for (std::size_t i = 0; i < n; ++i) {
-      const Vec3 ri = p.position(i);
-      grid.candidateCells(p.x[i], p.y[i], p.z[i], cells);
       row.clear();
       std::size_t interacting = 0;
-      for (std::size_t c : cells) {
-        for (const std::uint32_t* k = grid.begin(c); k != grid.end(c); ++k) {
-          const std::uint32_t j = *k;
-          if (j <= i) continue;
-          Vec3 rij;
-          double dvx;
-          box.minimumImage(ri, p.position(j), rij, dvx, offset);
-          const double ai = p.radius[i], aj = p.radius[j];
-          const double rij2 = ai + aj + gapFactor * 2.0 * ai * aj / (ai + aj) + skin;
-          const double r2 = rij.squaredNorm();
-          if (r2 < rij2 * rij2) row.push_back(j);
-          if (r2 < (rij2 - skin) * (rij2 - skin)) ++interacting;
-        }
-      }
+      grid.forEachLaterCandidate(p, box, i, cells, [&](std::size_t j, const Vec3& rij) {
+        const double ai = p.radius[i], aj = p.radius[j];
+        const double rij2 = ai + aj + gapFactor * 2.0 * ai * aj / (ai + aj) + skin;
+        const double r2 = rij.squaredNorm();
+        if (r2 < rij2 * rij2) row.push_back(std::uint32_t(j));
+        if (r2 < (rij2 - skin) * (rij2 - skin)) ++interacting;
+      });
       std::sort(row.begin(), row.end());
       for (std::uint32_t j : row) {
         partner.push_back(j);
