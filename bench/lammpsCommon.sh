@@ -1,9 +1,9 @@
 # Shared by the LAMMPS comparisons in bench/ (sourced, not run).
 #   needLammps NAME            installs Debian's lammps when missing (root), else says how
-#   lammpsStateFromDemShear PHI GAMMADOTHAT
+#   lammpsStateFromDemShear PHI GAMMADOTHAT [demShear run flags]
 #                              demShear's grown packing (N = 2000) as LAMMPS's data.lmp
 #                              (atom_style sphere, density 1) in the current folder;
-#                              sets L, the box edge
+#                              sets L, the box edge, and dt, the time step of that run
 #   lammpsHeader PAIRLINES DT GAMMADOTHAT
 #                              the input common to every run: units, the data, the pair
 #                              lines, skin 0.3 checked every step, the affine start, nve/sphere,
@@ -20,12 +20,13 @@ needLammps() {
 
 lammpsStateFromDemShear() {
     demShear run --quiet --particles 2000 --phi "$1" --gamma-dot-hat "$2" --strain 1e-4 \
-        --transient-strain 0 --output init > /dev/null
+        --transient-strain 0 --output init "${@:3}" > /dev/null
     awk 'NR==1{n=$1} NR==2{match($0,/Lattice="[^"]*"/); split(substr($0,RSTART+9,RLENGTH-10),L," ");
           print "demShear initial state\n\n" n " atoms\n2 atom types\n\n0 " L[1] " xlo xhi\n0 " L[5] " ylo yhi\n0 " L[9] " zlo zhi\n0 0 0 xy xz yz\n\nAtoms # sphere\n"}
          NR>2{t=($1=="L")?2:1; printf "%d %d %.10g 1 %s %s %s\n", NR-2, t, 2*$8, $2, $3, $4}' \
         init/final.xyz > data.lmp
     L=$(awk 'NR==2{match($0,/Lattice="[^"]*"/); split(substr($0,RSTART+9,RLENGTH-10),L," "); print L[5]}' init/final.xyz)
+    dt=$(python3 -c 'import json; print(json.load(open("init/summary.json"))["timeStep"])')
 }
 
 lammpsHeader() {
