@@ -282,7 +282,7 @@ void Simulation::writeResults() const {
 
 namespace {
 
-const char kMagic[] = "demShear-checkpoint-2";
+const char kMagic[] = "demShear-checkpoint-3";
 
 template <class T>
 void put(std::ostream& o, const T& v) {
@@ -381,8 +381,7 @@ void Simulation::restart(const std::string& path) {
     for (auto* v : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz, &p_.radius})
       getVec(in, *v);
     const std::size_t n = p_.x.size();
-    p_.mass.resize(n);
-    p_.inertia.resize(n);
+    for (auto* v : {&p_.mass, &p_.inertia, &p_.invMass, &p_.invInertia}) v->resize(n);
     for (std::size_t i = 0; i < n; ++i) p_.setRadius(i, p_.radius[i]);
     getVec(in, list_.rowStart);
     getVec(in, list_.partner);

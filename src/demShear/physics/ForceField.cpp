@@ -39,6 +39,7 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
     if (int(dampers_.size()) != nThreads) dampers_.assign(nThreads, {});
   }
   const double slabsPerLength = double(slabs_) / box.L.z();
+  halfStep_ = 0.5 * dt;  // the dampers' half step
   std::vector<PairSums> sums(nThreads);
   const double offset = box.offset();
 
@@ -81,9 +82,11 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
     }
     PairSums s;  // thread-local: no false sharing between the threads' sums
 
+    const double h = halfStep_;
     for (std::size_t i = rowBegin[t]; i < rowBegin[t + 1]; ++i) {
       const Vec3 ri = p.position(i), vi = p.velocity(i), wi = p.spin(i);
       f[flags + i / kBlock] = 1.0;
+      Vec3 Fi = Vec3::Zero(), Tsum = Vec3::Zero();  // row sums on i, added once
       for (std::uint32_t k = list.rowStart[i]; k < list.rowStart[i + 1]; ++k) {
         const std::size_t j = list.partner[k];
         Vec3 rij;
@@ -130,9 +133,15 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
             // the normal part is dampNormalLubrication's
             l.tangential = -tangentialLubricationCoefficient(lubrication, g) * vt;
             const int slab = std::min(slabs_ - 1, int(p.z[i] * slabsPerLength));
+            // the exponential integrator's factors over the half step h, y = c h/m_eff:
+            // v_n -> v_n exp(-y) + a_n h (phi1(y) - exp(-y)), phi1(y) = (1 - e^-y)/y
+            const double mEff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+            const double y = normalLubricationCoefficient(lubrication, g) * h / mEff;
+            const double em1 = std::expm1(-y);
+            const double gain = h * (y > 0.0 ? -em1 / y - (1.0 + em1) : 0.0);
             dampers_[t][std::size_t(slab)].dampers.push_back(
-                {std::uint32_t(i), std::uint32_t(j), normalLubricationCoefficient(lubrication, g), dvx,
-                 g.r, g.n, Sums ? l.tangential : Vec3::Zero()});
+                {std::uint32_t(i), std::uint32_t(j), mEff * em1, mEff * gain, dvx, g.r, g.n,
+                 Sums ? l.tangential : Vec3::Zero()});
           } else {
             l = demShear::lubrication(lubrication, g, dv, vt);
           }
@@ -155,28 +164,29 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
           s.relVelByAngle[angleBin(wx, wy)] += std::hypot(wx, wy);
         }
         f[flags + j / kBlock] = 1.0;
-        f[i] += F.x();
-        f[n + i] += F.y();
-        f[2 * n + i] += F.z();
+        Fi += F;
+        Tsum += Ti;
         f[j] -= F.x();
         f[n + j] -= F.y();
         f[2 * n + j] -= F.z();
-        f[3 * n + i] += Ti.x();
-        f[4 * n + i] += Ti.y();
-        f[5 * n + i] += Ti.z();
         f[3 * n + j] += Tj.x();
         f[4 * n + j] += Tj.y();
         f[5 * n + j] += Tj.z();
       }
+      f[i] += Fi.x();
+      f[n + i] += Fi.y();
+      f[2 * n + i] += Fi.z();
+      f[3 * n + i] += Tsum.x();
+      f[4 * n + i] += Tsum.y();
+      f[5 * n + i] += Tsum.z();
     }
     sums[t] = s;
   }
 
   // reduce in thread order (the same order for every particle and step),
-  // each thread its own rows, clearing what it read
-  std::vector<double*> base(nThreads);
-  for (int t = 0; t < nThreads; ++t) base[t] = buffers_[t].data();
-  std::vector<double>* out[6] = {&fx, &fy, &fz, &tx, &ty, &tz};
+  // each thread its own rows, block by block: only the buffers of the
+  // threads that wrote to a block are read, and cleared
+  std::vector<double> * const out[6] = {&fx, &fy, &fz, &tx, &ty, &tz};
   for (auto* v : out) v->resize(n);
 #pragma omp parallel num_threads(nThreads)
   {
@@ -184,18 +194,24 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
 #ifdef _OPENMP
     t = omp_get_thread_num();
 #endif
-    for (int c = 0; c < 6; ++c) {
-      double* o = out[c]->data();
-      const std::size_t off = std::size_t(c) * n;
-      for (std::size_t i = rowBegin[t]; i < rowBegin[t + 1]; ++i) {
-        double acc = 0.0;
-        for (int u = 0; u < nThreads; ++u) {
-          if (base[u][flags + i / kBlock] == 0.0) continue;
-          acc += base[u][off + i];
-          base[u][off + i] = 0.0;
-        }
-        o[i] = acc;
+    std::vector<double*> writers;
+    writers.reserve(std::size_t(nThreads));
+    for (std::size_t i0 = rowBegin[t]; i0 < rowBegin[t + 1];) {
+      const std::size_t block = i0 / kBlock, i1 = std::min(rowBegin[t + 1], (block + 1) * kBlock);
+      writers.clear();
+      for (int u = 0; u < nThreads; ++u)
+        if (buffers_[u][flags + block] != 0.0) writers.push_back(buffers_[u].data());
+      for (int c = 0; c < 6; ++c) {
+        double* o = out[c]->data();
+        const std::size_t off = std::size_t(c) * n;
+        for (std::size_t i = i0; i < i1; ++i) o[i] = 0.0;
+        for (double* w : writers)
+          for (std::size_t i = i0; i < i1; ++i) {
+            o[i] += w[off + i];
+            w[off + i] = 0.0;
+          }
       }
+      i0 = i1;
     }
   }
   PairSums total;
@@ -203,8 +219,9 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
   return total;
 }
 
-void ForceField::dampNormalLubrication(Particles& p, double h, PairSums& sums, bool withSums) {
+void ForceField::dampNormalLubrication(Particles& p, PairSums& sums, bool withSums) {
   if (!withLubrication || !implicitNormalLubrication || dampers_.empty()) return;
+  const double h = halfStep_;
   int nThreads = 1;
 #ifdef _OPENMP
   nThreads = omp_get_max_threads();
@@ -228,29 +245,22 @@ void ForceField::dampNormalLubrication(Particles& p, double h, PairSums& sums, b
         for (const std::vector<DamperSlab>& segment : dampers_) {  // threads' rows in order
           if (slab >= segment.size()) continue;
           for (const Damper& d : segment[slab].dampers) {
-            const double mi = p.mass[d.i], mj = p.mass[d.j];
-            const double mEff = mi * mj / (mi + mj);
-            // exp(-y) and h (phi1(y) - exp(-y)), y = c h/m_eff (computed here, not
-            // stored: the dampers stay read-only for the sweeping threads)
-            const double y = d.c * h / mEff;
-            const double em1 = std::expm1(-y);
-            const double decay = 1.0 + em1;
-            const double gain = h * (y > 0.0 ? -em1 / y - decay : 0.0);
+            const double imi = p.invMass[d.i], imj = p.invMass[d.j];
             const double vn = (p.vx[d.i] - p.vx[d.j] - d.dvx) * d.n.x() +
                               (p.vy[d.i] - p.vy[d.j]) * d.n.y() + (p.vz[d.i] - p.vz[d.j]) * d.n.z();
             // relative normal acceleration by the explicit forces of the kick just made
-            const double an = (fx[d.i] / mi - fx[d.j] / mj) * d.n.x() +
-                              (fy[d.i] / mi - fy[d.j] / mj) * d.n.y() +
-                              (fz[d.i] / mi - fz[d.j] / mj) * d.n.z();
+            const double an = (fx[d.i] * imi - fx[d.j] * imj) * d.n.x() +
+                              (fy[d.i] * imi - fy[d.j] * imj) * d.n.y() +
+                              (fz[d.i] * imi - fz[d.j] * imj) * d.n.z();
             // v -> v exp(-y) + a h (phi1(y) - exp(-y)); J = impulse on i
-            const double J = mEff * (vn * em1 + an * gain);
+            const double J = d.decayM * vn + d.gainM * an;
             const Vec3 Jn = J * d.n;
-            p.vx[d.i] += Jn.x() / mi;
-            p.vy[d.i] += Jn.y() / mi;
-            p.vz[d.i] += Jn.z() / mi;
-            p.vx[d.j] -= Jn.x() / mj;
-            p.vy[d.j] -= Jn.y() / mj;
-            p.vz[d.j] -= Jn.z() / mj;
+            p.vx[d.i] += Jn.x() * imi;
+            p.vy[d.i] += Jn.y() * imi;
+            p.vz[d.i] += Jn.z() * imi;
+            p.vx[d.j] -= Jn.x() * imj;
+            p.vy[d.j] -= Jn.y() * imj;
+            p.vz[d.j] -= Jn.z() * imj;
             if (s) {
               const Vec3 F = Jn / h;  // the half step's mean normal lubrication force on i
               s->fluidVirial += (d.r * d.n) * F.transpose();
@@ -265,11 +275,11 @@ void ForceField::dampNormalLubrication(Particles& p, double h, PairSums& sums, b
 }
 
 namespace {
-constexpr int kDamperNumbers = 11;
+constexpr int kDamperNumbers = 12;
 }
 
 std::vector<double> ForceField::packDampers() const {
-  std::vector<double> out{double(slabs_)};
+  std::vector<double> out{double(slabs_), halfStep_};
   for (int slab = 0; slab < slabs_; ++slab) {
     std::size_t count = 0;
     for (const auto& segment : dampers_)
@@ -278,7 +288,7 @@ std::vector<double> ForceField::packDampers() const {
     for (const auto& segment : dampers_) {
       if (std::size_t(slab) >= segment.size()) continue;
       for (const Damper& d : segment[std::size_t(slab)].dampers) {
-        const double v[kDamperNumbers] = {double(d.i), double(d.j), d.c, d.dvx, d.r,
+        const double v[kDamperNumbers] = {double(d.i), double(d.j), d.decayM, d.gainM, d.dvx, d.r,
                                           d.n.x(), d.n.y(), d.n.z(), d.tangential.x(),
                                           d.tangential.y(), d.tangential.z()};
         out.insert(out.end(), v, v + kDamperNumbers);
@@ -295,6 +305,7 @@ void ForceField::unpackDampers(const std::vector<double>& packed) {
   if (packed.empty()) return;
   std::size_t k = 0;
   slabs_ = int(packed[k++]);
+  halfStep_ = packed.at(k++);
   dampers_[0].assign(std::size_t(slabs_), {});
   for (int slab = 0; slab < slabs_; ++slab) {
     const std::size_t count = std::size_t(packed.at(k++));
@@ -302,8 +313,8 @@ void ForceField::unpackDampers(const std::vector<double>& packed) {
     for (std::size_t m = 0; m < count; ++m, k += kDamperNumbers) {
       if (k + kDamperNumbers > packed.size()) throw std::runtime_error("damper list is truncated");
       const double* v = packed.data() + k;
-      list.push_back({std::uint32_t(v[0]), std::uint32_t(v[1]), v[2], v[3], v[4],
-                      Vec3(v[5], v[6], v[7]), Vec3(v[8], v[9], v[10])});
+      list.push_back({std::uint32_t(v[0]), std::uint32_t(v[1]), v[2], v[3], v[4], v[5],
+                      Vec3(v[6], v[7], v[8]), Vec3(v[9], v[10], v[11])});
     }
   }
 }

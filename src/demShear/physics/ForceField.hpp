@@ -105,8 +105,10 @@ class ForceField {
   PairSums compute(const Particles& p, const LeesEdwardsBox& box, NeighbourList& list, double dt,
                    bool withSums = true);
 
-  /// The implicit normal lubrication over a half step h, right after a half
-  /// kick by the forces held here, on the pairs found by the last compute();
+  /// The implicit normal lubrication over a half step h = dt/2 of the last
+  /// compute(), right after a half kick by the forces held here, on the
+  /// pairs that compute() found (their decay factors computed there, once for
+  /// the two half steps that use them);
   /// adds the fluid virial and Fig. 4 force bins of these forces to `sums`
   /// when `withSums`. Does nothing for explicit or no lubrication.
   ///
@@ -120,7 +122,7 @@ class ForceField {
   /// order. Every particle sees the same sequence of updates for any thread
   /// count and the sums are added slab by slab: neither the velocities nor
   /// the sums depend on which thread took which slab.
-  void dampNormalLubrication(Particles& p, double h, PairSums& sums, bool withSums);
+  void dampNormalLubrication(Particles& p, PairSums& sums, bool withSums);
 
   /// The particles [begin, end) of thread t of `threads` (its rows in the
   /// last compute(), the particles whose forces it summed; an even split
@@ -150,7 +152,8 @@ class ForceField {
   /// A lubricated pair for the implicit normal damper
   struct Damper {
     std::uint32_t i, j;
-    double c;         ///< resistance of eq. 1a
+    double decayM;    ///< m_eff (exp(-y) - 1), y = c h/m_eff, c the resistance of eq. 1a
+    double gainM;     ///< m_eff h (phi1(y) - exp(-y))
     double dvx;       ///< image velocity of j
     double r;         ///< centre distance
     Vec3 n;           ///< unit vector j -> i
@@ -162,6 +165,7 @@ class ForceField {
   };
   std::vector<std::vector<DamperSlab>> dampers_;  ///< [thread][slab], in row order
   int slabs_ = 1;                                 ///< z slabs of the damper sweep
+  double halfStep_ = 0.0;                         ///< h of the dampers: dt/2 of the last compute()
 };
 
 }  // namespace demShear

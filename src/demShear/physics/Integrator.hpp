@@ -59,20 +59,19 @@ struct Integrator {
                 bool withSums) const {
     PairSums unused;
     kick(p, ff);
-    ff.dampNormalLubrication(p, 0.5 * dt, unused, false);
-    drift(p, box, ff);
-    if (list.needsRebuild(p, box, dt)) list.build(p, box);
+    ff.dampNormalLubrication(p, unused, false);
+    if (drift(p, box, ff, list)) list.build(p, box);
     PairSums sums = ff.compute(p, box, list, dt, withSums);
     kick(p, ff);
     // the sampled stress: the normal lubrication of this half step
-    ff.dampNormalLubrication(p, 0.5 * dt, sums, withSums);
+    ff.dampNormalLubrication(p, sums, withSums);
     return sums;
   }
 
   void kick(Particles& p, const ForceField& f) const {
     const double h = 0.5 * dt;
     forOwned(p, f, [&](std::size_t i) {
-      const double im = h / p.mass[i], iI = h / p.inertia[i];
+      const double im = h * p.invMass[i], iI = h * p.invInertia[i];
       p.vx[i] += im * f.fx[i];
       p.vy[i] += im * f.fy[i];
       p.vz[i] += im * f.fz[i];
@@ -82,23 +81,41 @@ struct Integrator {
     });
   }
 
-  void drift(Particles& p, LeesEdwardsBox& box, const ForceField& f) const {
+  /// Move the particles by dt and add their peculiar displacements to the
+  /// list's record (one pass over the particles, on the threads that own
+  /// them); says whether the list must be rebuilt
+  bool drift(Particles& p, LeesEdwardsBox& box, const ForceField& f, NeighbourList& list) const {
     box.strain += box.gammaDot * dt;
-    forOwned(p, f, [&](std::size_t i) {
+    const double off = box.offset();
+    const bool track = list.tracks(p.size());
+    double maxU2 = 0.0;
+    forOwned(p, f, maxU2, [&](std::size_t i, double& localMax) {
       Vec3 r(p.x[i] + dt * p.vx[i], p.y[i] + dt * p.vy[i], p.z[i] + dt * p.vz[i]);
-      box.wrap(r, p.vx[i]);
+      box.wrap(r, p.vx[i], off);
       p.x[i] = r.x();
       p.y[i] = r.y();
       p.z[i] = r.z();
+      // peculiar velocity: the list accounts for the affine part by the strain
+      if (track)
+        localMax = std::max(localMax, list.addDisplacement(i, dt * (p.vx[i] - box.streaming(p.y[i])),
+                                                           dt * p.vy[i], dt * p.vz[i]));
     });
+    return list.needsRebuild(p.size(), maxU2, box);
   }
 
  private:
   /// body(i) for every particle, each on the thread that owns it in ff
   template <class Body>
   static void forOwned(const Particles& p, const ForceField& ff, Body body) {
+    double unused = 0.0;
+    forOwned(p, ff, unused, [&](std::size_t i, double&) { body(i); });
+  }
+  /// body(i, m) likewise, and `largest` becomes the largest m the threads left
+  /// (each thread's m starts at 0)
+  template <class Body>
+  static void forOwned(const Particles& p, const ForceField& ff, double& largest, Body body) {
     const std::size_t n = p.size();
-#pragma omp parallel
+#pragma omp parallel reduction(max : largest)
     {
       int t = 0, threads = 1;
 #ifdef _OPENMP
@@ -106,7 +123,9 @@ struct Integrator {
       threads = omp_get_num_threads();
 #endif
       const auto [begin, end] = ff.ownedParticles(t, threads, n);
-      for (std::size_t i = begin; i < end; ++i) body(i);
+      double m = 0.0;
+      for (std::size_t i = begin; i < end; ++i) body(i, m);
+      largest = std::max(largest, m);
     }
   }
 };

@@ -60,21 +60,34 @@ struct LeesEdwardsBox {
     minimumImage(ri, rj, rij, dvx, offset());
   }
 
+  /// x - L floor(x/L): into [0, L); a subtraction for |x| < 2L (a particle
+  /// moves far less than a box length per step), no division (hot loops)
+  static double intoBox(double x, double L) noexcept {
+    if (x >= L) {
+      x -= L;
+    } else if (x < 0.0) {
+      x += L;
+    }
+    return (x >= L || x < 0.0) ? x - L * std::floor(x / L) : x;
+  }
+
   /// Map a particle back into the box; crossing y changes its x by the
-  /// offset and its vx by the image velocity.
-  void wrap(Vec3& r, double& vx) const noexcept {
+  /// offset and its vx by the image velocity. `off` is offset(), passed in
+  /// by loops over particles.
+  void wrap(Vec3& r, double& vx, double off) const noexcept {
     if (r.y() >= L.y()) {
       r.y() -= L.y();
-      r.x() -= offset();
+      r.x() -= off;
       vx -= imageVelocity();
     } else if (r.y() < 0.0) {
       r.y() += L.y();
-      r.x() += offset();
+      r.x() += off;
       vx += imageVelocity();
     }
-    r.x() -= L.x() * std::floor(r.x() / L.x());
-    r.z() -= L.z() * std::floor(r.z() / L.z());
+    r.x() = intoBox(r.x(), L.x());
+    r.z() = intoBox(r.z(), L.z());
   }
+  void wrap(Vec3& r, double& vx) const noexcept { wrap(r, vx, offset()); }
 
   /// Affine streaming velocity at height y, zero at the box centre
   double streaming(double y) const noexcept { return gammaDot * (y - 0.5 * L.y()); }

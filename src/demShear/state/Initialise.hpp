@@ -65,20 +65,15 @@ inline InitialState initialise(Particles& p, LeesEdwardsBox& box, std::size_t n,
 
   std::vector<double> target = p.radius;
   NeighbourList list;
-  list.skin = 0.1;  // rebuilt when the pushes since the build could reach it
-  std::vector<double> dx(n), dy(n), dz(n), ux(n), uy(n), uz(n);
+  list.skin = 0.1;  // rebuilt when the pushes since the build could reach it (NeighbourList's criterion)
+  std::vector<double> dx(n), dy(n), dz(n);
   double maxOverlap = 0.0;
   for (double scale = 0.5;; scale = std::min(1.0, scale + 0.02)) {
     for (std::size_t i = 0; i < n; ++i) p.radius[i] = scale * target[i];
     list.cutoff = 2.0 * scale * 0.5 * sizeRatio;
     bool rebuild = true;  // the radii changed
     for (int sweep = 0; sweep < (scale < 1.0 ? 50 : 2000); ++sweep) {
-      if (rebuild) {
-        list.build(p, box);
-        std::fill(ux.begin(), ux.end(), 0.0);
-        std::fill(uy.begin(), uy.end(), 0.0);
-        std::fill(uz.begin(), uz.end(), 0.0);
-      }
+      if (rebuild) list.build(p, box);
       std::fill(dx.begin(), dx.end(), 0.0);
       std::fill(dy.begin(), dy.end(), 0.0);
       std::fill(dz.begin(), dz.end(), 0.0);
@@ -105,10 +100,9 @@ inline InitialState initialise(Particles& p, LeesEdwardsBox& box, std::size_t n,
         double vx = 0.0;
         box.wrap(r, vx);
         p.x[i] = r.x(); p.y[i] = r.y(); p.z[i] = r.z();
-        ux[i] += dx[i]; uy[i] += dy[i]; uz[i] += dz[i];
-        maxu2 = std::max(maxu2, ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i]);
+        maxu2 = std::max(maxu2, list.addDisplacement(i, dx[i], dy[i], dz[i]));
       }
-      rebuild = 2.0 * std::sqrt(maxu2) >= list.skin;
+      rebuild = list.needsRebuild(n, maxu2, box);  // the box is not sheared: pushes only
     }
     if (scale >= 1.0) break;
   }

@@ -56,24 +56,38 @@ class NeighbourList {
 
   std::size_t pairs() const noexcept { return partner.size(); }
 
-  /// Advance the displacements since the build by one step dt (call after
-  /// the drift) and say whether the list must be rebuilt.
-  bool needsRebuild(const Particles& p, const LeesEdwardsBox& box, double dt) {
-    if (rowStart.size() != p.size() + 1 || ux_.size() != p.size()) return true;
-    double maxd2 = 0.0;
-    const double g = box.gammaDot, yc = 0.5 * box.L.y();
-    // every step: on all threads (a maximum does not depend on their order)
-#pragma omp parallel for schedule(static) reduction(max : maxd2)
-    for (long li = 0; li < long(p.size()); ++li) {
-      const std::size_t i = std::size_t(li);
-      // peculiar velocity: the affine part is accounted for by the strain term
-      ux_[i] += dt * (p.vx[i] - g * (p.y[i] - yc));
-      uy_[i] += dt * p.vy[i];
-      uz_[i] += dt * p.vz[i];
-      maxd2 = std::max(maxd2, ux_[i] * ux_[i] + uy_[i] * uy_[i] + uz_[i] * uz_[i]);
-    }
+  /// Is the list tracking the displacements of these n particles (built for them)?
+  bool tracks(std::size_t n) const noexcept { return rowStart.size() == n + 1 && ux_.size() == n; }
+
+  /// Add the peculiar displacement of particle i over one step (its velocity
+  /// minus the streaming velocity, times dt; or a push) to its displacement
+  /// since the build; returns the squared length of that total. Particles
+  /// may be done on any thread, each by one.
+  double addDisplacement(std::size_t i, double dx, double dy, double dz) noexcept {
+    ux_[i] += dx;
+    uy_[i] += dy;
+    uz_[i] += dz;
+    return ux_[i] * ux_[i] + uy_[i] * uy_[i] + uz_[i] * uz_[i];
+  }
+
+  /// After a step's addDisplacement of every particle: can a pair have come
+  /// within its range unseen? maxU2 is the largest value they returned.
+  bool needsRebuild(std::size_t n, double maxU2, const LeesEdwardsBox& box) const noexcept {
+    if (!tracks(n)) return true;
     const double affine = std::fabs(box.strain - strain0_) * (cutoff + skin);
-    return 2.0 * std::sqrt(maxd2) + affine >= skin;
+    return 2.0 * std::sqrt(maxU2) + affine >= skin;
+  }
+
+  /// Advance the displacements since the build by one step dt from the
+  /// velocities (call after the drift) and say whether the list must be
+  /// rebuilt (the integrator does the same inside its drift)
+  bool needsRebuild(const Particles& p, const LeesEdwardsBox& box, double dt) {
+    if (!tracks(p.size())) return true;
+    double maxU2 = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      maxU2 = std::max(maxU2, addDisplacement(i, dt * (p.vx[i] - box.streaming(p.y[i])), dt * p.vy[i],
+                                              dt * p.vz[i]));
+    return needsRebuild(p.size(), maxU2, box);
   }
 
   void build(const Particles& p, const LeesEdwardsBox& box) {

@@ -18,11 +18,12 @@ struct Particles {
   std::vector<double> radius;      ///< [d]
   std::vector<double> mass;        ///< rho pi d_i^3/6 [rho d^3]
   std::vector<double> inertia;     ///< m_i d_i^2/10 [rho d^5]
+  std::vector<double> invMass, invInertia;  ///< 1/mass, 1/inertia (the integrator multiplies)
 
   std::size_t size() const noexcept { return x.size(); }
 
   void resize(std::size_t n) {
-    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &radius, &mass, &inertia})
+    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &radius, &mass, &inertia, &invMass, &invInertia})
       v->assign(n, 0.0);
   }
 
@@ -36,11 +37,13 @@ struct Particles {
     const double d = 2.0 * a;
     mass[i] = M_PI * d * d * d / 6.0;
     inertia[i] = mass[i] * d * d / 10.0;
+    invMass[i] = 1.0 / mass[i];
+    invInertia[i] = 1.0 / inertia[i];
   }
 
   /// Reorder: particle k becomes the old particle order[k]
   void permute(const std::vector<std::size_t>& order) {
-    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &radius, &mass, &inertia}) {
+    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &radius, &mass, &inertia, &invMass, &invInertia}) {
       std::vector<double> old(*v);
       for (std::size_t k = 0; k < order.size(); ++k) (*v)[k] = old[order[k]];
     }

@@ -81,9 +81,9 @@ TEST(ForceField, ThreadsChangeForcesOnlyByRoundOffAndDampersNotAtAll) {
   const std::vector<double> vyBefore = one.p.vy;
   PairSums d1, d3;
   omp_set_num_threads(1);
-  one.ff.dampNormalLubrication(one.p, 0.5 * one.dt, d1, true);
+  one.ff.dampNormalLubrication(one.p, d1, true);
   omp_set_num_threads(3);
-  three.ff.dampNormalLubrication(three.p, 0.5 * three.dt, d3, true);
+  three.ff.dampNormalLubrication(three.p, d3, true);
   omp_set_num_threads(omp_get_num_procs());
   std::size_t moved = 0;
   for (std::size_t i = 0; i < one.p.size(); ++i) {
@@ -98,7 +98,8 @@ TEST(ForceField, ThreadsChangeForcesOnlyByRoundOffAndDampersNotAtAll) {
 
 // Kicks and drifts move each particle on the thread that owns it: with
 // another thread count than the forces were split for, every particle is
-// still moved exactly once.
+// still moved exactly once, and the drift records each particle's peculiar
+// displacement for the list once.
 TEST(Integrator, EveryParticleMovesOnceWhateverTheThreadSplit) {
   DenseShear s;
   omp_set_num_threads(3);
@@ -114,6 +115,30 @@ TEST(Integrator, EveryParticleMovesOnceWhateverTheThreadSplit) {
       ASSERT_DOUBLE_EQ(p.vx[i], before.vx[i] + 0.5 * s.dt * s.ff.fx[i] / p.mass[i]) << i;
       ASSERT_DOUBLE_EQ(p.wz[i], before.wz[i] + 0.5 * s.dt * s.ff.tz[i] / p.inertia[i]) << i;
     }
+    // the drift: positions by dt v, wrapped; after k drifts the recorded
+    // displacement of a particle moving at its peculiar velocity u is k u dt
+    LeesEdwardsBox box = s.box;
+    NeighbourList list = s.list;
+    p = before;
+    double u2max = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double ux = p.vx[i] - box.streaming(p.y[i]);
+      u2max = std::max(u2max, ux * ux + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
+    }
+    in.drift(p, box, s.ff, list);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      Vec3 r = before.position(i) + s.dt * before.velocity(i);
+      double vx = before.vx[i];
+      s.box.wrap(r, vx);  // at the strain before the drift: no particle crosses y here
+      ASSERT_NEAR(p.x[i], r.x(), 1e-12) << i;
+      ASSERT_DOUBLE_EQ(p.z[i], r.z()) << i;
+    }
+    // the list rebuilds when 2 max|u| k dt + affine strain (cutoff + skin) reaches the skin
+    const double perStep = 2.0 * std::sqrt(u2max) * s.dt + box.gammaDot * s.dt * (list.cutoff + list.skin);
+    const long expected = long(std::ceil(list.skin / perStep));
+    long k = 1;
+    while (!in.drift(p, box, s.ff, list)) ++k;
+    EXPECT_NEAR(double(k + 1), double(expected), 1.0) << threads << " threads";  // drifts in all
   }
   omp_set_num_threads(omp_get_num_procs());
 }
