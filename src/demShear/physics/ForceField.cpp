@@ -23,6 +23,9 @@ template <bool Lub, bool Sums>
 PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
                                  NeighbourList& list, double dt) {
   const std::size_t n = p.size();
+  // the list's pair ranges are the ones of this force field
+  if (list.gapFactor != gapFactor() || list.range2.size() != list.partner.size())
+    throw std::logic_error("ForceField::compute: the neighbour list was built for another range");
   int nThreads = 1;
 #ifdef _OPENMP
   nThreads = omp_get_max_threads();
@@ -92,11 +95,7 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
         Vec3 rij;
         double dvx;
         box.minimumImage(ri, p.position(j), rij, dvx, offset);
-        const double reach = p.radius[i] + p.radius[j];
-        const double r2 = rij.squaredNorm();
-        const double dij = 4.0 * p.radius[i] * p.radius[j] / (2.0 * reach);
-        const double rmax = Lub ? reach + lubrication.hOuter * dij : reach;
-        if (r2 >= rmax * rmax) {
+        if (rij.squaredNorm() >= list.range2[k]) {
           if (list.hx[k] != 0.0 || list.hy[k] != 0.0 || list.hz[k] != 0.0)
             list.hx[k] = list.hy[k] = list.hz[k] = 0.0;  // separated: history dropped
           continue;

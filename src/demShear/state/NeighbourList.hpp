@@ -44,6 +44,9 @@ class NeighbourList {
   std::vector<double> workStart;
   static constexpr double kInteractingWork = 5.0;
   std::vector<std::uint32_t> partner;   ///< j of each pair
+  /// Squared interaction range of each pair, (a_i + a_j + gapFactor d_ij)^2:
+  /// the force loop's test of every listed pair, without a division
+  std::vector<double> range2;
   std::vector<double> hx, hy, hz;       ///< tangential spring history of each pair
 
   double cutoff = 0.0;  ///< largest interaction range a_i + a_j + hOuter d_ij [d]
@@ -102,6 +105,7 @@ class NeighbourList {
     rowStart.assign(n + 1, 0);
     workStart.assign(n + 1, 0.0);
     partner.clear();
+    range2.clear();
     hx.clear();
     hy.clear();
     hz.clear();
@@ -111,15 +115,16 @@ class NeighbourList {
       row.clear();
       std::size_t interacting = 0;
       grid.forEachLaterCandidate(p, box, i, cells, [&](std::size_t j, const Vec3& rij) {
-        const double ai = p.radius[i], aj = p.radius[j];
-        const double rij2 = ai + aj + gapFactor * 2.0 * ai * aj / (ai + aj) + skin;
+        const double range = pairRange(p, i, j);
         const double r2 = rij.squaredNorm();
-        if (r2 < rij2 * rij2) row.push_back(std::uint32_t(j));
-        if (r2 < (rij2 - skin) * (rij2 - skin)) ++interacting;
+        if (r2 < (range + skin) * (range + skin)) row.push_back(std::uint32_t(j));
+        if (r2 < range * range) ++interacting;
       });
       std::sort(row.begin(), row.end());
       for (std::uint32_t j : row) {
         partner.push_back(j);
+        const double range = pairRange(p, i, j);
+        range2.push_back(range * range);
         double h0 = 0.0, h1 = 0.0, h2 = 0.0;
         if (haveOld) {
           auto b = oldPartner.begin() + oldStart[i], e = oldPartner.begin() + oldStart[i + 1];
@@ -149,6 +154,12 @@ class NeighbourList {
     uy_.assign(p.size(), 0.0);
     uz_.assign(p.size(), 0.0);
     strain0_ = box.strain;
+  }
+
+  /// Interaction range of a pair: a_i + a_j + gapFactor d_ij
+  double pairRange(const Particles& p, std::size_t i, std::size_t j) const noexcept {
+    const double ai = p.radius[i], aj = p.radius[j];
+    return ai + aj + gapFactor * 2.0 * ai * aj / (ai + aj);
   }
 
  private:

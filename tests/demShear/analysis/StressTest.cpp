@@ -24,11 +24,12 @@ TEST(Stress, HandBuiltContactConfiguration) {
   const double r = 0.98;
   p.x[1] = 10; p.y[1] = 10; p.z[1] = 10;
   p.x[0] = 10 + r * n.x(); p.y[0] = 10 + r * n.y(); p.z[0] = 10 + r * n.z();
-  NeighbourList list;
-  list.cutoff = 1.5;
-  list.build(p, box);
   ForceField ff;
   ff.lubrication.etaF = 0.1;  // no relative motion: no lubrication force
+  NeighbourList list;
+  list.cutoff = 1.5;
+  list.gapFactor = ff.gapFactor();
+  list.build(p, box);
   const PairSums s = ff.compute(p, box, list, 0.0);
   const StressSample st = stressSample(s, p, box);
   // sigma = -(1/V) r_ij F_ij with F_ij = kn * 0.02 * n

@@ -31,6 +31,11 @@ struct Pair {
     list.cutoff = 3.0;
     list.skin = 0.5;
   }
+  /// the list of the force field as it is now set (with or without lubrication)
+  void build() {
+    list.gapFactor = ff.gapFactor();
+    list.build(p, box);
+  }
 };
 
 }  // namespace
@@ -54,7 +59,7 @@ TEST(Lubrication, TwoSpheresApproachAsTheExactODE) {
     s.ff.implicitNormalLubrication = implicit;
     Integrator integ;
     integ.dt = 1e-4;
-    s.list.build(s.p, s.box);
+    s.build();
     s.ff.compute(s.p, s.box, s.list, 0.0);
     double h = h0;
     while (h > hEnd) {
@@ -90,7 +95,7 @@ TEST(Lubrication, ImplicitDamperKeepsTheMobilityFarBeyondTheExplicitLimit) {
     s.ff.contact.kn = kn;
     s.ff.contact.friction = 0.0;
     s.ff.implicitNormalLubrication = implicit;
-    s.list.build(s.p, s.box);
+    s.build();
     s.ff.compute(s.p, s.box, s.list, 0.0);
     return s;
   };
@@ -160,7 +165,7 @@ TEST(Contact, HeadOnElasticCollisionConservesEnergy) {
   s.ff.contact.friction = 0.0;
   Integrator integ;
   integ.dt = 1e-3;
-  s.list.build(s.p, s.box);
+  s.build();
   s.ff.compute(s.p, s.box, s.list, 0.0);
   auto energy = [&] {
     double e = 0.0;
@@ -219,7 +224,7 @@ TEST(ForceField, ForcesAreEqualAndOppositeAndTorquesConsistent) {
   s.p.wx[1] = -0.2;
   s.ff.lubrication.etaF = 0.05;
   s.ff.contact.friction = 0.5;
-  s.list.build(s.p, s.box);
+  s.build();
   s.ff.compute(s.p, s.box, s.list, 1e-3);
   EXPECT_NEAR(s.ff.fx[0] + s.ff.fx[1], 0.0, 1e-16);
   EXPECT_NEAR(s.ff.fy[0] + s.ff.fy[1], 0.0, 1e-16);
