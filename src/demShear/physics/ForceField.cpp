@@ -24,7 +24,7 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
                                  NeighbourList& list, double dt) {
   const std::size_t n = p.size();
   // the list's pair ranges are the ones of this force field
-  if (list.gapFactor != gapFactor() || list.range2.size() != list.partner.size())
+  if (list.gapFactor != gapFactor() || list.margin.size() != list.partner.size())
     throw std::logic_error("ForceField::compute: the neighbour list was built for another range");
   int nThreads = 1;
 #ifdef _OPENMP
@@ -45,6 +45,7 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
   halfStep_ = 0.5 * dt;  // the dampers' half step
   std::vector<PairSums> sums(nThreads);
   const double offset = box.offset();
+  const double moved = list.moved();
 
   // Rows split so that each thread gets the same estimated work (rows of a
   // half list shrink with i, and rows differ in how many of their pairs
@@ -91,6 +92,9 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
       f[flags + i / kBlock] = 1.0;
       Vec3 Fi = Vec3::Zero(), Tsum = Vec3::Zero();  // row sums on i, added once
       for (std::uint32_t k = list.rowStart[i]; k < list.rowStart[i + 1]; ++k) {
+        // out of range since the build (see NeighbourList): never in contact
+        // since, so no history to drop either
+        if (list.margin[k] > moved) continue;
         const std::size_t j = list.partner[k];
         Vec3 rij;
         double dvx;

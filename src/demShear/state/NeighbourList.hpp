@@ -20,6 +20,14 @@
 // it: a difference of order gammaDot vy dt^2 per step, far inside the
 // factor 2 of the criterion. Each pair is listed within its own range plus
 // the skin; `cutoff` (the largest range) only sizes the cells.
+//
+// The same bound skips pairs in the force loop. Call D the left-hand side
+// above, the most any listed pair's separation can have changed since the
+// build (kept as its running maximum). A pair whose gap to its range was m
+// at the build, r - range = m, cannot be within range while D < m: the
+// force loop tests only pairs with m <= D, without loading their positions.
+// Right after a build that is the interacting pairs alone; all listed pairs
+// only when D nears the skin and the list is rebuilt.
 #pragma once
 
 #include <algorithm>
@@ -45,8 +53,11 @@ class NeighbourList {
   static constexpr double kInteractingWork = 5.0;
   std::vector<std::uint32_t> partner;   ///< j of each pair
   /// Squared interaction range of each pair, (a_i + a_j + gapFactor d_ij)^2:
-  /// the force loop's test of every listed pair, without a division
+  /// the force loop's test of a listed pair, without a division
   std::vector<double> range2;
+  /// Distance of each pair from its range at the build, r - range [d]
+  /// (negative: interacting then)
+  std::vector<double> margin;
   std::vector<double> hx, hy, hz;       ///< tangential spring history of each pair
 
   double cutoff = 0.0;  ///< largest interaction range a_i + a_j + hOuter d_ij [d]
@@ -75,11 +86,18 @@ class NeighbourList {
 
   /// After a step's addDisplacement of every particle: can a pair have come
   /// within its range unseen? maxU2 is the largest value they returned.
-  bool needsRebuild(std::size_t n, double maxU2, const LeesEdwardsBox& box) const noexcept {
+  /// Updates moved().
+  bool needsRebuild(std::size_t n, double maxU2, const LeesEdwardsBox& box) noexcept {
     if (!tracks(n)) return true;
     const double affine = std::fabs(box.strain - strain0_) * (cutoff + skin);
-    return 2.0 * std::sqrt(maxU2) + affine >= skin;
+    moved_ = std::max(moved_, 2.0 * std::sqrt(maxU2) + affine);
+    return moved_ >= skin;
   }
+
+  /// The most a listed pair's separation can have changed since the build
+  /// (the running maximum of the rebuild bound) [d]: pairs with
+  /// margin > moved() are out of range
+  double moved() const noexcept { return moved_; }
 
   /// Advance the displacements since the build by one step dt from the
   /// velocities (call after the drift) and say whether the list must be
@@ -105,7 +123,6 @@ class NeighbourList {
     rowStart.assign(n + 1, 0);
     workStart.assign(n + 1, 0.0);
     partner.clear();
-    range2.clear();
     hx.clear();
     hy.clear();
     hz.clear();
@@ -123,8 +140,6 @@ class NeighbourList {
       std::sort(row.begin(), row.end());
       for (std::uint32_t j : row) {
         partner.push_back(j);
-        const double range = pairRange(p, i, j);
-        range2.push_back(range * range);
         double h0 = 0.0, h1 = 0.0, h2 = 0.0;
         if (haveOld) {
           auto b = oldPartner.begin() + oldStart[i], e = oldPartner.begin() + oldStart[i + 1];
@@ -147,13 +162,31 @@ class NeighbourList {
     ++builds;
   }
 
-  /// Take the current state as the reference of the rebuild criterion (a
-  /// list read back from a checkpoint was built at exactly this state)
+  /// Take the current state as the build's: the reference of the rebuild
+  /// criterion, and each pair's range and margin (a list read back from a
+  /// checkpoint was built at exactly this state)
   void markBuilt(const Particles& p, const LeesEdwardsBox& box) {
     ux_.assign(p.size(), 0.0);
     uy_.assign(p.size(), 0.0);
     uz_.assign(p.size(), 0.0);
     strain0_ = box.strain;
+    moved_ = 0.0;
+    range2.resize(partner.size());
+    margin.resize(partner.size());
+    const double off = box.offset();
+    for (std::size_t i = 0; i + 1 < rowStart.size(); ++i)
+      for (std::uint32_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
+        const std::size_t j = partner[k];
+        Vec3 rij;
+        double dvx;
+        box.minimumImage(p.position(i), p.position(j), rij, dvx, off);
+        const double range = pairRange(p, i, j);
+        range2[k] = range * range;
+        margin[k] = rij.norm() - range;
+        // out of range: the force loop skips the pair until it may be back in
+        // range, so its contact history is dropped here, as the loop would
+        if (margin[k] > 0.0) hx[k] = hy[k] = hz[k] = 0.0;
+      }
   }
 
   /// Interaction range of a pair: a_i + a_j + gapFactor d_ij
@@ -165,6 +198,7 @@ class NeighbourList {
  private:
   std::vector<double> ux_, uy_, uz_;  ///< peculiar displacements since the build [d]
   double strain0_ = 0.0;
+  double moved_ = 0.0;  ///< see moved()
 };
 
 }  // namespace demShear

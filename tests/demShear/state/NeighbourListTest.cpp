@@ -38,6 +38,13 @@ bool listed(const NeighbourList& list, std::size_t i, std::size_t j) {
   return false;
 }
 
+/// listed, and not among the pairs the force loop skips (margin > moved)
+bool tested(const NeighbourList& list, std::size_t i, std::size_t j) {
+  for (std::uint32_t k = list.rowStart[i]; k < list.rowStart[i + 1]; ++k)
+    if (list.partner[k] == j) return list.margin[k] <= list.moved();
+  return false;
+}
+
 }  // namespace
 
 TEST(NeighbourList, HoldsEveryPairInRangeUnderStrongShear) {
@@ -61,7 +68,7 @@ TEST(NeighbourList, HoldsEveryPairInRangeUnderStrongShear) {
   list.cutoff = 1.4 + 0.05 * 0.7;
   list.skin = 0.3;
   const double dt = 0.01;
-  long checked = 0;
+  long checked = 0, skipped = 0;
   for (int step = 0; step < 1200; ++step) {  // strain 6: the offset wraps round
     box.strain += box.gammaDot * dt;
     for (std::size_t i = 0; i < n; ++i) {
@@ -72,10 +79,13 @@ TEST(NeighbourList, HoldsEveryPairInRangeUnderStrongShear) {
     if (list.needsRebuild(p, box, dt)) list.build(p, box);
     for (const auto& [i, j] : closePairs(p, box, list.gapFactor)) {
       ASSERT_TRUE(listed(list, i, j)) << "pair " << i << "," << j << " missing at step " << step;
+      ASSERT_TRUE(tested(list, i, j)) << "pair " << i << "," << j << " skipped at step " << step;
       ++checked;
     }
+    for (double m : list.margin) skipped += m > list.moved();
   }
   EXPECT_GT(checked, 1000);
+  EXPECT_GT(skipped, 1200 * list.pairs() / 10);  // the force loop is spared a good part
   // the criterion is not rebuilding every step
   EXPECT_LT(list.builds, 600);
   EXPECT_GT(list.builds, 10);
