@@ -39,6 +39,10 @@
 #include "CellGrid.hpp"
 #include "Particles.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace demShear {
 
 class NeighbourList {
@@ -111,52 +115,92 @@ class NeighbourList {
     return needsRebuild(p.size(), maxU2, box);
   }
 
+  /// Build from the current positions. The rows are found in parallel (an
+  /// even split of the particles between the threads) and joined in row
+  /// order: the list does not depend on the thread count.
   void build(const Particles& p, const LeesEdwardsBox& box) {
     const std::size_t n = p.size();
     const CellGrid grid(p, box, cutoff + skin);
 
     // old pairs, to carry the contact history over
-    const std::vector<std::uint32_t> oldStart = rowStart, oldPartner = partner;
-    const std::vector<double> ohx = hx, ohy = hy, ohz = hz;
+    std::vector<std::uint32_t> oldStart, oldPartner;
+    std::vector<double> ohx, ohy, ohz;
+    oldStart.swap(rowStart);
+    oldPartner.swap(partner);
+    ohx.swap(hx);
+    ohy.swap(hy);
+    ohz.swap(hz);
     const bool haveOld = oldStart.size() == n + 1;
 
     rowStart.assign(n + 1, 0);
-    workStart.assign(n + 1, 0.0);
-    partner.clear();
-    hx.clear();
-    hy.clear();
-    hz.clear();
-    std::vector<std::size_t> cells;
-    std::vector<std::uint32_t> row;
-    for (std::size_t i = 0; i < n; ++i) {
-      row.clear();
-      std::size_t interacting = 0;
-      grid.forEachLaterCandidate(p, box, i, cells, [&](std::size_t j, const Vec3& rij) {
-        const double range = pairRange(p, i, j);
-        const double r2 = rij.squaredNorm();
-        if (r2 < (range + skin) * (range + skin)) row.push_back(std::uint32_t(j));
-        if (r2 < range * range) ++interacting;
-      });
-      std::sort(row.begin(), row.end());
-      for (std::uint32_t j : row) {
-        partner.push_back(j);
-        double h0 = 0.0, h1 = 0.0, h2 = 0.0;
-        if (haveOld) {
-          auto b = oldPartner.begin() + oldStart[i], e = oldPartner.begin() + oldStart[i + 1];
-          auto it = std::lower_bound(b, e, j);
-          if (it != e && *it == j) {
-            const std::size_t k = std::size_t(it - oldPartner.begin());
-            h0 = ohx[k];
-            h1 = ohy[k];
-            h2 = ohz[k];
+    std::vector<double> rowWork(n);
+    struct Rows {
+      std::vector<std::uint32_t> partner;
+      std::vector<double> hx, hy, hz;
+    };
+    int threads = 1;
+#ifdef _OPENMP
+    threads = omp_get_max_threads();
+#endif
+    std::vector<Rows> parts(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads)
+    {
+      int t = 0;
+#ifdef _OPENMP
+      t = omp_get_thread_num();
+#endif
+      Rows& mine = parts[std::size_t(t)];
+      std::vector<std::size_t> cells;
+      std::vector<std::uint32_t> row;
+      const std::size_t first = n * std::size_t(t) / std::size_t(threads);
+      const std::size_t last = n * std::size_t(t + 1) / std::size_t(threads);
+      for (std::size_t i = first; i < last; ++i) {
+        row.clear();
+        std::size_t interacting = 0;
+        grid.forEachLaterCandidate(p, box, i, cells, [&](std::size_t j, const Vec3& rij) {
+          const double range = pairRange(p, i, j);
+          const double r2 = rij.squaredNorm();
+          if (r2 < (range + skin) * (range + skin)) row.push_back(std::uint32_t(j));
+          if (r2 < range * range) ++interacting;
+        });
+        std::sort(row.begin(), row.end());
+        for (std::uint32_t j : row) {
+          mine.partner.push_back(j);
+          double h0 = 0.0, h1 = 0.0, h2 = 0.0;
+          if (haveOld) {
+            auto b = oldPartner.begin() + oldStart[i], e = oldPartner.begin() + oldStart[i + 1];
+            auto it = std::lower_bound(b, e, j);
+            if (it != e && *it == j) {
+              const std::size_t k = std::size_t(it - oldPartner.begin());
+              h0 = ohx[k];
+              h1 = ohy[k];
+              h2 = ohz[k];
+            }
           }
+          mine.hx.push_back(h0);
+          mine.hy.push_back(h1);
+          mine.hz.push_back(h2);
         }
-        hx.push_back(h0);
-        hy.push_back(h1);
-        hz.push_back(h2);
+        rowStart[i + 1] = std::uint32_t(row.size());
+        rowWork[i] = double(row.size()) + kInteractingWork * double(interacting);
       }
-      rowStart[i + 1] = std::uint32_t(partner.size());
-      workStart[i + 1] = workStart[i] + double(row.size()) + kInteractingWork * double(interacting);
+    }
+    // row counts to offsets, and the parts joined in row order
+    workStart.assign(n + 1, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      rowStart[i + 1] += rowStart[i];
+      workStart[i + 1] = workStart[i] + rowWork[i];
+    }
+    for (auto* v : {&hx, &hy, &hz}) v->resize(rowStart[n]);
+    partner.resize(rowStart[n]);
+#pragma omp parallel for schedule(static, 1) num_threads(threads)
+    for (int t = 0; t < threads; ++t) {
+      const Rows& part = parts[std::size_t(t)];
+      const std::size_t at = rowStart[n * std::size_t(t) / std::size_t(threads)];
+      std::copy(part.partner.begin(), part.partner.end(), partner.begin() + long(at));
+      std::copy(part.hx.begin(), part.hx.end(), hx.begin() + long(at));
+      std::copy(part.hy.begin(), part.hy.end(), hy.begin() + long(at));
+      std::copy(part.hz.begin(), part.hz.end(), hz.begin() + long(at));
     }
     markBuilt(p, box);
     ++builds;
@@ -174,7 +218,10 @@ class NeighbourList {
     range2.resize(partner.size());
     margin.resize(partner.size());
     const double off = box.offset();
-    for (std::size_t i = 0; i + 1 < rowStart.size(); ++i)
+    const long rows = long(rowStart.size()) - 1;
+#pragma omp parallel for schedule(static)
+    for (long li = 0; li < rows; ++li) {
+      const std::size_t i = std::size_t(li);
       for (std::uint32_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
         const std::size_t j = partner[k];
         Vec3 rij;
@@ -187,6 +234,7 @@ class NeighbourList {
         // range, so its contact history is dropped here, as the loop would
         if (margin[k] > 0.0) hx[k] = hy[k] = hz[k] = 0.0;
       }
+    }
   }
 
   /// Interaction range of a pair: a_i + a_j + gapFactor d_ij

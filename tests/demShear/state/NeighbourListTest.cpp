@@ -110,3 +110,39 @@ TEST(NeighbourList, ListsEachPairWithinItsOwnRange) {
   EXPECT_FALSE(listed(list, 2, 3));
   EXPECT_EQ(list.pairs(), 1u);
 }
+
+#ifdef _OPENMP
+#include <omp.h>
+
+// The rows are found in parallel and joined in row order: the same list,
+// histories carried over included, for any thread count
+TEST(NeighbourList, SameListForAnyThreadCount) {
+  Particles p;
+  LeesEdwardsBox box;
+  box.L = Vec3(9.0, 8.0, 8.5);
+  box.strain = 0.37;
+  std::mt19937_64 rng(3);
+  test::scatter(p, 700, box, rng);
+  for (std::size_t i = 0; i < p.size(); ++i) p.setRadius(i, i % 3 ? 0.5 : 0.7);
+  auto make = [&](int threads) {
+    omp_set_num_threads(threads);
+    NeighbourList list;
+    list.gapFactor = 0.05;
+    list.cutoff = 1.4 + 0.05 * 0.7;
+    list.build(p, box);
+    for (std::size_t k = 0; k < list.pairs(); ++k) list.hx[k] = double(k % 7);  // some history
+    Particles moved = p;
+    for (std::size_t i = 0; i < p.size(); ++i) moved.x[i] = LeesEdwardsBox::intoBox(p.x[i] + 0.01 * double(i % 5), box.L.x());
+    list.build(moved, box);  // carries the history over
+    return list;
+  };
+  const NeighbourList one = make(1), three = make(3);
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_GT(one.pairs(), 1000u);
+  EXPECT_EQ(one.rowStart, three.rowStart);
+  EXPECT_EQ(one.partner, three.partner);
+  EXPECT_EQ(one.hx, three.hx);
+  EXPECT_EQ(one.workStart, three.workStart);
+  EXPECT_EQ(one.margin, three.margin);
+}
+#endif
