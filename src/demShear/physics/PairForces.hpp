@@ -115,19 +115,19 @@ inline PairForce contact(const ContactParams& p, const PairGeometry& g, const Ve
   PairForce f;
   const double overlap = -g.h;
   f.normal = p.kn * overlap * g.n;
-  // rotate the stored displacement into the tangent plane
-  const double len = history.norm();
-  if (len > 0.0) {
-    Vec3 u = history - history.dot(g.n) * g.n;
-    const double ul = u.norm();
-    history = ul > 0.0 ? Vec3(u * (len / ul)) : Vec3::Zero();
+  // rotate the stored displacement into the tangent plane, keeping its length
+  const double len2 = history.squaredNorm();
+  if (len2 > 0.0) {
+    const Vec3 u = history - history.dot(g.n) * g.n;
+    const double ul2 = u.squaredNorm();
+    history = ul2 > 0.0 ? Vec3(u * std::sqrt(len2 / ul2)) : Vec3::Zero();
   }
   history += vt * dt;
   Vec3 ft = -p.kt * history;
-  const double fmax = p.friction * f.normal.norm();
-  const double ftn = ft.norm();
-  if (ftn > fmax) {
-    ft *= fmax / ftn;
+  const double fmax = p.friction * p.kn * overlap;  // |normal force|
+  const double ft2 = ft.squaredNorm();
+  if (ft2 > fmax * fmax) {  // sliding: cut back to the Coulomb limit
+    ft *= fmax / std::sqrt(ft2);
     history = -ft / p.kt;
   }
   f.tangential = ft;
