@@ -90,8 +90,8 @@ int main(int argc, char** argv) {
   CLI::App* bench = app.add_subcommand("bench", "particle-steps per second, N = 2000, phi = 0.56, gammaDotHat = 1e-3, etaHat = 2.15e-3");
   bench->add_option("--steps", benchSteps, "timed steps per case (default 2000)");
   bench->add_option("--particles", benchN, "particles (default 2000)");
-  int benchRepeats = 3;
-  bench->add_option("--repeats", benchRepeats, "runs per case, the fastest reported (default 3)")
+  int benchRepeats = 5;
+  bench->add_option("--repeats", benchRepeats, "runs per case, the fastest reported (default 5)")
       ->check(CLI::PositiveNumber);
 
   std::string sweepFile;
