@@ -26,6 +26,8 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
   // the list's pair ranges are the ones of this force field
   if (list.gapFactor != gapFactor() || list.margin.size() != list.partner.size())
     throw std::logic_error("ForceField::compute: the neighbour list was built for another range");
+  updatePairConstants(p, list);
+  const PairConstants* pc = pairConstants_.data();
   int nThreads = 1;
 #ifdef _OPENMP
   nThreads = omp_get_max_threads();
@@ -104,7 +106,7 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
             list.hx[k] = list.hy[k] = list.hz[k] = 0.0;  // separated: history dropped
           continue;
         }
-        const PairGeometry g = pairGeometry(rij, p.radius[i], p.radius[j]);
+        const PairGeometry g = pairGeometry(rij, p.radius[i], p.radius[j], pc[k].dij);
         Vec3 dv = vi - p.velocity(j);
         dv.x() -= dvx;  // velocity of j's nearest image
         const Vec3 vt = tangentialSurfaceVelocity(g, dv, wi, p.spin(j));
@@ -133,17 +135,18 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
         if (lubricated) {
           PairForce l;
           if (implicitNormal) {
-            // the normal part is dampNormalLubrication's
-            l.tangential = -tangentialLubricationCoefficient(lubrication, g) * vt;
+            // the normal part is dampNormalLubrication's; eqs. 1a-1b with the
+            // pair's factors (the coefficient functions of PairForces.hpp)
+            const double inverseGap = 1.0 / lubricationGap(lubrication, g.h, g.dij);
+            l.tangential = -(pc[k].lub.tangential * std::log(g.dij * inverseGap)) * vt;
             const int slab = std::min(slabs_ - 1, int(p.z[i] * slabsPerLength));
             // the exponential integrator's factors over the half step h, y = c h/m_eff:
             // v_n -> v_n exp(-y) + a_n h (phi1(y) - exp(-y)), phi1(y) = (1 - e^-y)/y
-            const double mEff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-            const double y = normalLubricationCoefficient(lubrication, g) * h / mEff;
+            const double y = pc[k].lub.normal * inverseGap * h * pc[k].invMEff;
             const double em1 = std::expm1(-y);
             const double gain = h * (y > 0.0 ? -em1 / y - (1.0 + em1) : 0.0);
             dampers_[t][std::size_t(slab)].dampers.push_back(
-                {std::uint32_t(i), std::uint32_t(j), mEff * em1, mEff * gain, dvx, g.r, g.n,
+                {std::uint32_t(i), std::uint32_t(j), pc[k].mEff * em1, pc[k].mEff * gain, dvx, g.r, g.n,
                  Sums ? l.tangential : Vec3::Zero()});
           } else {
             l = demShear::lubrication(lubrication, g, dv, vt);
@@ -220,6 +223,29 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
   PairSums total;
   for (const PairSums& s : sums) total += s;
   return total;
+}
+
+void ForceField::updatePairConstants(const Particles& p, const NeighbourList& list) {
+  const bool sameParams = constantsParams_.etaF == lubrication.etaF &&
+                          constantsParams_.hInner == lubrication.hInner &&
+                          constantsParams_.hOuter == lubrication.hOuter;
+  if (constantsOf_ == list.generation && sameParams && pairConstants_.size() == list.pairs()) return;
+  pairConstants_.resize(list.pairs());
+  const long rows = long(list.rowStart.size()) - 1;
+#pragma omp parallel for schedule(static)
+  for (long li = 0; li < rows; ++li) {
+    const std::size_t i = std::size_t(li);
+    for (std::uint32_t k = list.rowStart[i]; k < list.rowStart[i + 1]; ++k) {
+      const std::size_t j = list.partner[k];
+      PairConstants& c = pairConstants_[k];
+      c.dij = reducedDiameter(p.radius[i], p.radius[j]);
+      c.lub = lubricationFactors(lubrication, p.radius[i], p.radius[j], c.dij);
+      c.mEff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+      c.invMEff = 1.0 / c.mEff;
+    }
+  }
+  constantsOf_ = list.generation;
+  constantsParams_ = lubrication;
 }
 
 void ForceField::dampNormalLubrication(Particles& p, PairSums& sums, bool withSums) {

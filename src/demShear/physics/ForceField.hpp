@@ -149,6 +149,19 @@ class ForceField {
   std::vector<std::vector<double>> buffers_;  ///< per thread: 6 N forces, N/kBlock flags, kPad
   std::vector<std::size_t> owned_;            ///< rows of each thread in the last compute()
 
+  /// What the force loop needs of a listed pair that depends only on its
+  /// radii (the divisions of eqs. 1a-1b and of the reduced mass, once per
+  /// list build instead of every step)
+  struct PairConstants {
+    double dij;               ///< d_i d_j/(d_i + d_j)
+    LubricationFactors lub;   ///< eq. 1a and 1b factors
+    double mEff, invMEff;     ///< reduced mass and its inverse
+  };
+  std::vector<PairConstants> pairConstants_;
+  std::uint64_t constantsOf_ = 0;         ///< list generation they were made for
+  LubricationParams constantsParams_{};   ///< and lubrication parameters
+  void updatePairConstants(const Particles& p, const NeighbourList& list);
+
   /// A lubricated pair for the implicit normal damper
   struct Damper {
     std::uint32_t i, j;

@@ -50,15 +50,25 @@ struct PairGeometry {
   double dij;     ///< d_i d_j/(d_i + d_j) [d]
 };
 
-inline PairGeometry pairGeometry(const Vec3& rij, double ai, double aj) noexcept {
+/// d_ij = d_i d_j/(d_i + d_j) from the radii
+inline double reducedDiameter(double ai, double aj) noexcept {
+  return (2.0 * ai) * (2.0 * aj) / (2.0 * ai + 2.0 * aj);
+}
+
+/// The geometry of a pair whose d_ij is known (the force loop keeps it per pair)
+inline PairGeometry pairGeometry(const Vec3& rij, double ai, double aj, double dij) noexcept {
   PairGeometry g;
   g.r = rij.norm();
   g.n = rij * (1.0 / g.r);
   g.ai = ai;
   g.aj = aj;
   g.h = g.r - ai - aj;
-  g.dij = (2.0 * ai) * (2.0 * aj) / (2.0 * ai + 2.0 * aj);
+  g.dij = dij;
   return g;
+}
+
+inline PairGeometry pairGeometry(const Vec3& rij, double ai, double aj) noexcept {
+  return pairGeometry(rij, ai, aj, reducedDiameter(ai, aj));
 }
 
 /// Relative surface velocity at the contact point, tangential part
@@ -83,18 +93,34 @@ inline bool lubricationActs(const LubricationParams& p, const PairGeometry& g) n
   return g.h < p.hOuter * g.dij;
 }
 
+/// The factors of eqs. 1a and 1b fixed by the two radii. With the gap held
+/// at the inner cut-off below it, hc = max(h, hInner d_ij), the resistances
+/// are c_n = normal/hc and c_t = tangential ln(d_ij/hc).
+struct LubricationFactors {
+  double normal;      ///< 3 pi etaF d_ij^2/2
+  double tangential;  ///< (4/5) pi etaF d_ij (1 + d_ij/(d_i + d_j) + ((d_i - d_j)/(d_i + d_j))^2)
+};
+
+inline LubricationFactors lubricationFactors(const LubricationParams& p, double ai, double aj,
+                                             double dij) noexcept {
+  const double di = 2.0 * ai, dj = 2.0 * aj, is = 1.0 / (di + dj);
+  const double q = (di - dj) * is;
+  return {1.5 * M_PI * p.etaF * dij * dij, 0.8 * M_PI * p.etaF * dij * (1.0 + dij * is + q * q)};
+}
+
+/// The gap the lubrication forces see: h, held at hInner d_ij below it (overlaps included)
+inline double lubricationGap(const LubricationParams& p, double h, double dij) noexcept {
+  return std::max(h, p.hInner * dij);
+}
+
 /// Resistance of the normal lubrication force, eq. 1a: F_n = -c (dv.n) n
 inline double normalLubricationCoefficient(const LubricationParams& p, const PairGeometry& g) noexcept {
-  const double h = std::max(g.h, p.hInner * g.dij);
-  return 1.5 * M_PI * p.etaF * g.dij * g.dij / h;
+  return lubricationFactors(p, g.ai, g.aj, g.dij).normal / lubricationGap(p, g.h, g.dij);
 }
 
 /// Resistance of the tangential lubrication force, eq. 1b: F_t = -c_t v_t
 inline double tangentialLubricationCoefficient(const LubricationParams& p, const PairGeometry& g) noexcept {
-  const double h = std::max(g.h, p.hInner * g.dij);
-  const double di = 2.0 * g.ai, dj = 2.0 * g.aj, is = 1.0 / (di + dj);
-  const double q = (di - dj) * is;
-  return 0.8 * M_PI * p.etaF * g.dij * (1.0 + g.dij * is + q * q) * std::log(g.dij / h);
+  return lubricationFactors(p, g.ai, g.aj, g.dij).tangential * std::log(g.dij / lubricationGap(p, g.h, g.dij));
 }
 
 /// Normal and tangential lubrication, eqs. 1a and 1b.

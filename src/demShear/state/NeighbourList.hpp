@@ -31,6 +31,7 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -71,6 +72,9 @@ class NeighbourList {
   /// the global range would list about twice the pairs). d_ij = 2 a_i a_j/(a_i + a_j).
   double gapFactor = 0.0;
   long builds = 0;
+  /// Changes whenever the pairs may have changed (every build, every
+  /// markBuilt), unique among all lists: what a cache of per-pair data keys on
+  std::uint64_t generation = 0;
 
   std::size_t pairs() const noexcept { return partner.size(); }
 
@@ -215,6 +219,7 @@ class NeighbourList {
     uz_.assign(p.size(), 0.0);
     strain0_ = box.strain;
     moved_ = 0.0;
+    generation = nextGeneration();
     range2.resize(partner.size());
     margin.resize(partner.size());
     const double off = box.offset();
@@ -244,6 +249,10 @@ class NeighbourList {
   }
 
  private:
+  static std::uint64_t nextGeneration() noexcept {
+    static std::atomic<std::uint64_t> last{0};
+    return ++last;
+  }
   std::vector<double> ux_, uy_, uz_;  ///< peculiar displacements since the build [d]
   double strain0_ = 0.0;
   double moved_ = 0.0;  ///< see moved()
