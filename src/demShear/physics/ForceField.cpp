@@ -89,23 +89,40 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
     PairSums s;  // thread-local: no false sharing between the threads' sums
 
     const double h = halfStep_;
+    // the pairs of a row within range: found first (no branch on the
+    // outcome), then their forces
+    struct InRange {
+      std::uint32_t k;
+      double dvx;
+      Vec3 rij;
+    };
+    std::vector<InRange> near;
     for (std::size_t i = rowBegin[t]; i < rowBegin[t + 1]; ++i) {
       const Vec3 ri = p.position(i), vi = p.velocity(i), wi = p.spin(i);
       f[flags + i / kBlock] = 1.0;
       Vec3 Fi = Vec3::Zero(), Tsum = Vec3::Zero();  // row sums on i, added once
+      near.resize(list.rowStart[i + 1] - list.rowStart[i]);
+      std::size_t found = 0;
       for (std::uint32_t k = list.rowStart[i]; k < list.rowStart[i + 1]; ++k) {
-        // out of range since the build (see NeighbourList): never in contact
-        // since, so no history to drop either
-        if (list.margin[k] > moved) continue;
+        // this and the rest of the row (sorted by margin) out of range since
+        // the build (see NeighbourList): never in contact since, so no history
+        // to drop either
+        if (list.margin[k] > moved) break;
+        InRange& c = near[found];
+        c.k = k;
+        box.minimumImage(ri, p.position(list.partner[k]), c.rij, c.dvx, offset);
+        const bool in = c.rij.squaredNorm() < list.range2[k];
+        found += in;
+        const double keep = in ? 1.0 : 0.0;  // separated: history dropped
+        list.hx[k] *= keep;
+        list.hy[k] *= keep;
+        list.hz[k] *= keep;
+      }
+      for (std::size_t q = 0; q < found; ++q) {
+        const std::uint32_t k = near[q].k;
         const std::size_t j = list.partner[k];
-        Vec3 rij;
-        double dvx;
-        box.minimumImage(ri, p.position(j), rij, dvx, offset);
-        if (rij.squaredNorm() >= list.range2[k]) {
-          if (list.hx[k] != 0.0 || list.hy[k] != 0.0 || list.hz[k] != 0.0)
-            list.hx[k] = list.hy[k] = list.hz[k] = 0.0;  // separated: history dropped
-          continue;
-        }
+        const Vec3& rij = near[q].rij;
+        const double dvx = near[q].dvx;
         const PairGeometry g = pairGeometry(rij, p.radius[i], p.radius[j], pc[k].dij);
         Vec3 dv = vi - p.velocity(j);
         dv.x() -= dvx;  // velocity of j's nearest image

@@ -1,5 +1,6 @@
 // Verlet half neighbour list built from a cell list, for the Lees-Edwards
-// box. Pairs (i, j > i) are stored row by row (CSR). Each pair carries its
+// box. Pairs (i, j > i) are stored row by row (CSR), each row in order of
+// the pairs' margins to their ranges at the build. Each pair carries its
 // tangential contact history, which survives rebuilds (looked up by the
 // particle ids) and is dropped when the pair leaves the list.
 //
@@ -25,7 +26,8 @@
 // above, the most any listed pair's separation can have changed since the
 // build (kept as its running maximum). A pair whose gap to its range was m
 // at the build, r - range = m, cannot be within range while D < m: the
-// force loop tests only pairs with m <= D, without loading their positions.
+// force loop tests only pairs with m <= D, without loading their positions:
+// a row's pairs are sorted by m, so it stops at the first pair with m > D.
 // Right after a build that is the interacting pairs alone; all listed pairs
 // only when D nears the skin and the list is rebuilt.
 #pragma once
@@ -61,7 +63,7 @@ class NeighbourList {
   /// the force loop's test of a listed pair, without a division
   std::vector<double> range2;
   /// Distance of each pair from its range at the build, r - range [d]
-  /// (negative: interacting then)
+  /// (negative: interacting then); ascending within each row
   std::vector<double> margin;
   std::vector<double> hx, hy, hz;       ///< tangential spring history of each pair
 
@@ -155,7 +157,7 @@ class NeighbourList {
 #endif
       Rows& mine = parts[std::size_t(t)];
       std::vector<std::size_t> cells;
-      std::vector<std::uint32_t> row;
+      std::vector<std::pair<double, std::uint32_t>> row;  // (margin, j)
       const std::size_t first = n * std::size_t(t) / std::size_t(threads);
       const std::size_t last = n * std::size_t(t + 1) / std::size_t(threads);
       for (std::size_t i = first; i < last; ++i) {
@@ -164,17 +166,19 @@ class NeighbourList {
         grid.forEachLaterCandidate(p, box, i, cells, [&](std::size_t j, const Vec3& rij) {
           const double range = pairRange(p, i, j);
           const double r2 = rij.squaredNorm();
-          if (r2 < (range + skin) * (range + skin)) row.push_back(std::uint32_t(j));
+          if (r2 < (range + skin) * (range + skin)) row.emplace_back(rij.norm() - range, std::uint32_t(j));
           if (r2 < range * range) ++interacting;
         });
+        // nearest to their range first: the force loop stops at the first
+        // pair it may skip (margin > moved())
         std::sort(row.begin(), row.end());
-        for (std::uint32_t j : row) {
+        for (const auto& [m, j] : row) {
           mine.partner.push_back(j);
           double h0 = 0.0, h1 = 0.0, h2 = 0.0;
           if (haveOld) {
             auto b = oldPartner.begin() + oldStart[i], e = oldPartner.begin() + oldStart[i + 1];
-            auto it = std::lower_bound(b, e, j);
-            if (it != e && *it == j) {
+            auto it = std::find(b, e, j);  // rows are short
+            if (it != e) {
               const std::size_t k = std::size_t(it - oldPartner.begin());
               h0 = ohx[k];
               h1 = ohy[k];

@@ -111,9 +111,13 @@ TEST(Integrator, EveryParticleMovesOnceWhateverTheThreadSplit) {
     omp_set_num_threads(threads);
     Particles p = before;
     in.kick(p, s.ff);
+    // once: to round-off of the terms (a missed or a second kick is off by a whole term)
+    auto once = [](double after, double before, double kick) {
+      return std::fabs(after - (before + kick)) <= 1e-14 * (std::fabs(before) + std::fabs(kick));
+    };
     for (std::size_t i = 0; i < p.size(); ++i) {
-      ASSERT_DOUBLE_EQ(p.vx[i], before.vx[i] + 0.5 * s.dt * s.ff.fx[i] / p.mass[i]) << i;
-      ASSERT_DOUBLE_EQ(p.wz[i], before.wz[i] + 0.5 * s.dt * s.ff.tz[i] / p.inertia[i]) << i;
+      ASSERT_TRUE(once(p.vx[i], before.vx[i], 0.5 * s.dt * s.ff.fx[i] / p.mass[i])) << i;
+      ASSERT_TRUE(once(p.wz[i], before.wz[i], 0.5 * s.dt * s.ff.tz[i] / p.inertia[i])) << i;
     }
     // the drift: positions by dt v, wrapped; after k drifts the recorded
     // displacement of a particle moving at its peculiar velocity u is k u dt
