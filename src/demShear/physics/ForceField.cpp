@@ -108,10 +108,11 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
         // the build (see NeighbourList): never in contact since, so no history
         // to drop either
         if (list.margin[k] > moved) break;
-        InRange& c = near[found];
-        c.k = k;
-        box.minimumImage(ri, p.position(list.partner[k]), c.rij, c.dvx, offset);
-        const bool in = c.rij.squaredNorm() < list.range2[k];
+        const std::size_t j = list.partner[k];
+        double dx = ri.x() - p.x[j], dy = ri.y() - p.y[j], dz = ri.z() - p.z[j], dvx;
+        box.minimumImage(dx, dy, dz, dvx, offset);
+        const bool in = dx * dx + dy * dy + dz * dz < list.range2[k];
+        near[found] = {k, dvx, Vec3(dx, dy, dz)};
         found += in;
         const double keep = in ? 1.0 : 0.0;  // separated: history dropped
         list.hx[k] *= keep;

@@ -37,24 +37,34 @@ struct LeesEdwardsBox {
     return x;
   }
 
+  /// The difference (dx, dy, dz) = r_i - r_j of two particles inside the box
+  /// made the minimum-image separation, in place, and dvx the velocity to add
+  /// to v_j to get the velocity of the image of j nearest to i. `off` is
+  /// offset(), passed in by loops over pairs. (Scalars: the hot loops keep
+  /// them in registers.)
+  void minimumImage(double& dx, double& dy, double& dz, double& dvx, double off) const noexcept {
+    dvx = 0.0;
+    // y first: crossing the sheared boundary shifts x and vx
+    if (dy > 0.5 * L.y()) {
+      dy -= L.y();
+      dx -= off;
+      dvx = imageVelocity();  // j's image sits above: moves faster
+    } else if (dy < -0.5 * L.y()) {
+      dy += L.y();
+      dx += off;
+      dvx = -imageVelocity();
+    }
+    dx = centred(dx, L.x());
+    dz = centred(dz, L.z());
+  }
+
   /// Minimum-image separation r_i - r_j of two particles inside the box and
   /// the velocity to add to v_j to get the velocity of the image of j that
   /// is nearest to i. `off` is offset(), passed in by loops over pairs.
   void minimumImage(const Vec3& ri, const Vec3& rj, Vec3& rij, double& dvx, double off) const noexcept {
-    rij = ri - rj;
-    dvx = 0.0;
-    // y first: crossing the sheared boundary shifts x and vx
-    if (rij.y() > 0.5 * L.y()) {
-      rij.y() -= L.y();
-      rij.x() -= off;
-      dvx = imageVelocity();  // j's image sits above: moves faster
-    } else if (rij.y() < -0.5 * L.y()) {
-      rij.y() += L.y();
-      rij.x() += off;
-      dvx = -imageVelocity();
-    }
-    rij.x() = centred(rij.x(), L.x());
-    rij.z() = centred(rij.z(), L.z());
+    double dx = ri.x() - rj.x(), dy = ri.y() - rj.y(), dz = ri.z() - rj.z();
+    minimumImage(dx, dy, dz, dvx, off);
+    rij = Vec3(dx, dy, dz);
   }
   void minimumImage(const Vec3& ri, const Vec3& rj, Vec3& rij, double& dvx) const noexcept {
     minimumImage(ri, rj, rij, dvx, offset());
