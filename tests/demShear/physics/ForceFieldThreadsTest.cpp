@@ -96,6 +96,49 @@ TEST(ForceField, ThreadsChangeForcesOnlyByRoundOffAndDampersNotAtAll) {
   EXPECT_EQ(d3.fluidVirial, d1.fluidVirial);
 }
 
+// The force loop keeps each pair's d_ij, eq. 1a-1b factors and reduced mass
+// per list build: its forces (implicit normal lubrication: contact and
+// tangential lubrication here) equal the pair functions of PairForces.hpp
+// summed over all N(N-1)/2 pairs by brute force, and stay so when the
+// viscosity changes without a new list.
+TEST(ForceField, CachedPairConstantsGiveThePairFunctionsForces) {
+  DenseShear s;
+  for (double eta : {2.15e-3, 6e-3}) {
+    s.ff.lubrication.etaF = eta;
+    NeighbourList list = s.list;  // fresh histories: zero
+    s.ff.compute(s.p, s.box, list, s.dt, false);
+    const std::size_t n = s.p.size();
+    std::vector<Vec3> F(n, Vec3::Zero());
+    long pairs = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) {
+        Vec3 rij;
+        double dvx;
+        s.box.minimumImage(s.p.position(i), s.p.position(j), rij, dvx);
+        const PairGeometry g = pairGeometry(rij, s.p.radius[i], s.p.radius[j]);
+        if (!lubricationActs(s.ff.lubrication, g)) continue;
+        Vec3 dv = s.p.velocity(i) - s.p.velocity(j);
+        dv.x() -= dvx;
+        const Vec3 vt = tangentialSurfaceVelocity(g, dv, s.p.spin(i), s.p.spin(j));
+        Vec3 f = -tangentialLubricationCoefficient(s.ff.lubrication, g) * vt;
+        if (g.h < 0.0) {
+          Vec3 hist = Vec3::Zero();
+          f += contact(s.ff.contact, g, vt, s.dt, hist).force();
+        }
+        F[i] += f;
+        F[j] -= f;
+        ++pairs;
+      }
+    ASSERT_GT(pairs, 1000);
+    double scale = 0.0;
+    for (const Vec3& f : F) scale = std::max(scale, f.norm());
+    for (std::size_t i = 0; i < n; ++i) {
+      ASSERT_NEAR(s.ff.fx[i], F[i].x(), 1e-12 * scale) << "eta " << eta << ", particle " << i;
+      ASSERT_NEAR(s.ff.fz[i], F[i].z(), 1e-12 * scale) << "eta " << eta << ", particle " << i;
+    }
+  }
+}
+
 // Kicks and drifts move each particle on the thread that owns it: with
 // another thread count than the forces were split for, every particle is
 // still moved exactly once, and the drift records each particle's peculiar
