@@ -84,7 +84,10 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
     if (implicitNormal) {
       std::vector<DamperSlab>& mine = dampers_[t];
       if (int(mine.size()) != slabs_) mine.assign(std::size_t(slabs_), {});
-      for (DamperSlab& d : mine) d.dampers.clear();
+      for (DamperSlab& d : mine) {
+        d.dampers.clear();
+        d.samples.clear();
+      }
     }
     PairSums s;  // thread-local: no false sharing between the threads' sums
 
@@ -163,9 +166,10 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
             const double y = pc[k].lub.normal * inverseGap * h * pc[k].invMEff;
             const double em1 = std::expm1(-y);
             const double gain = h * (y > 0.0 ? -em1 / y - (1.0 + em1) : 0.0);
-            dampers_[t][std::size_t(slab)].dampers.push_back(
-                {std::uint32_t(i), std::uint32_t(j), pc[k].mEff * em1, pc[k].mEff * gain, dvx, g.r, g.n,
-                 Sums ? l.tangential : Vec3::Zero()});
+            DamperSlab& into = dampers_[t][std::size_t(slab)];
+            into.dampers.push_back({std::uint32_t(i), std::uint32_t(j), pc[k].mEff * em1,
+                                    pc[k].mEff * gain, dvx, g.n});
+            if (Sums) into.samples.push_back({g.r, l.tangential});
           } else {
             l = demShear::lubrication(lubrication, g, dv, vt);
           }
@@ -274,6 +278,11 @@ void ForceField::dampNormalLubrication(Particles& p, PairSums& sums, bool withSu
   nThreads = omp_get_max_threads();
 #endif
   const int colours = slabs_ >= 3 ? 3 : 1;
+  if (withSums)  // the stress of the sweep needs what a sampled compute() kept
+    for (const auto& segment : dampers_)
+      for (const DamperSlab& d : segment)
+        if (d.samples.size() != d.dampers.size())
+          throw std::logic_error("ForceField: a sampled damper sweep needs a sampled compute() before it");
   // Sums per slab, added in slab order: the same whichever thread did a slab.
   // The slabs of a colour are split in z order (static): a thread sweeps the
   // slabs of its own z range, where, the particles being numbered by
@@ -291,7 +300,9 @@ void ForceField::dampNormalLubrication(Particles& p, PairSums& sums, bool withSu
         PairSums* s = withSums ? &part[slab] : nullptr;
         for (const std::vector<DamperSlab>& segment : dampers_) {  // threads' rows in order
           if (slab >= segment.size()) continue;
-          for (const Damper& d : segment[slab].dampers) {
+          const DamperSlab& slabDampers = segment[slab];
+          for (std::size_t m = 0; m < slabDampers.dampers.size(); ++m) {
+            const Damper& d = slabDampers.dampers[m];
             const double imi = p.invMass[d.i], imj = p.invMass[d.j];
             const double vn = (p.vx[d.i] - p.vx[d.j] - d.dvx) * d.n.x() +
                               (p.vy[d.i] - p.vy[d.j]) * d.n.y() + (p.vz[d.i] - p.vz[d.j]) * d.n.z();
@@ -309,9 +320,10 @@ void ForceField::dampNormalLubrication(Particles& p, PairSums& sums, bool withSu
             p.vy[d.j] -= Jn.y() * imj;
             p.vz[d.j] -= Jn.z() * imj;
             if (s) {
+              const DamperSample& e = slabDampers.samples[m];
               const Vec3 F = Jn / h;  // the half step's mean normal lubrication force on i
-              s->fluidVirial += (d.r * d.n) * F.transpose();
-              s->lubByAngle[angleBin(d.n.x(), d.n.y())] += (F + d.tangential).norm();
+              s->fluidVirial += (e.r * d.n) * F.transpose();
+              s->lubByAngle[angleBin(d.n.x(), d.n.y())] += (F + e.tangential).norm();
             }
           }
         }
@@ -322,7 +334,7 @@ void ForceField::dampNormalLubrication(Particles& p, PairSums& sums, bool withSu
 }
 
 namespace {
-constexpr int kDamperNumbers = 12;
+constexpr int kDamperNumbers = 8;
 }
 
 std::vector<double> ForceField::packDampers() const {
@@ -335,9 +347,8 @@ std::vector<double> ForceField::packDampers() const {
     for (const auto& segment : dampers_) {
       if (std::size_t(slab) >= segment.size()) continue;
       for (const Damper& d : segment[std::size_t(slab)].dampers) {
-        const double v[kDamperNumbers] = {double(d.i), double(d.j), d.decayM, d.gainM, d.dvx, d.r,
-                                          d.n.x(), d.n.y(), d.n.z(), d.tangential.x(),
-                                          d.tangential.y(), d.tangential.z()};
+        const double v[kDamperNumbers] = {double(d.i), double(d.j), d.decayM, d.gainM, d.dvx,
+                                          d.n.x(), d.n.y(), d.n.z()};
         out.insert(out.end(), v, v + kDamperNumbers);
       }
     }
@@ -360,8 +371,7 @@ void ForceField::unpackDampers(const std::vector<double>& packed) {
     for (std::size_t m = 0; m < count; ++m, k += kDamperNumbers) {
       if (k + kDamperNumbers > packed.size()) throw std::runtime_error("damper list is truncated");
       const double* v = packed.data() + k;
-      list.push_back({std::uint32_t(v[0]), std::uint32_t(v[1]), v[2], v[3], v[4], v[5],
-                      Vec3(v[6], v[7], v[8]), Vec3(v[9], v[10], v[11])});
+      list.push_back({std::uint32_t(v[0]), std::uint32_t(v[1]), v[2], v[3], v[4], Vec3(v[5], v[6], v[7])});
     }
   }
 }

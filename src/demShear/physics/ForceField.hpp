@@ -162,19 +162,26 @@ class ForceField {
   LubricationParams constantsParams_{};   ///< and lubrication parameters
   void updatePairConstants(const Particles& p, const NeighbourList& list);
 
-  /// A lubricated pair for the implicit normal damper
+  /// A lubricated pair for the implicit normal damper: what both sweeps of a
+  /// step read, kept small
   struct Damper {
     std::uint32_t i, j;
     double decayM;    ///< m_eff (exp(-y) - 1), y = c h/m_eff, c the resistance of eq. 1a
     double gainM;     ///< m_eff h (phi1(y) - exp(-y))
     double dvx;       ///< image velocity of j
-    double r;         ///< centre distance
     Vec3 n;           ///< unit vector j -> i
-    Vec3 tangential;  ///< tangential lubrication force on i (sampled steps)
   };
-  /// The dampers of one z slab found by one thread, on a cache line of its own
+  /// What the sampled sweep adds of a damper (the step's second sweep, on
+  /// sampled steps only; never needed past the step, not checkpointed)
+  struct DamperSample {
+    double r;         ///< centre distance
+    Vec3 tangential;  ///< tangential lubrication force on i
+  };
+  /// The dampers of one z slab found by one thread, on a cache line of its
+  /// own; `samples` parallel to `dampers` on sampled steps, else empty
   struct alignas(64) DamperSlab {
     std::vector<Damper> dampers;
+    std::vector<DamperSample> samples;
   };
   std::vector<std::vector<DamperSlab>> dampers_;  ///< [thread][slab], in row order
   int slabs_ = 1;                                 ///< z slabs of the damper sweep
