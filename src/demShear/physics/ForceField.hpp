@@ -3,6 +3,10 @@
 // fabric need. OpenMP over rows of the half list with per-thread force
 // buffers reduced in thread order: no races, no atomics, and results that
 // depend on the thread count only through the order of floating-point sums.
+// A row is done in two passes: the pairs that may be in range (the list's
+// margins, see NeighbourList) are tested and those in range collected
+// without a branch on the outcome, then their forces computed with the
+// pair's constants (d_ij, eq. 1a-1b factors, reduced mass) kept per list build.
 //
 // The normal lubrication force (eq. 1a) is either a force of this loop
 // (explicit) or, by default, integrated implicitly by
