@@ -357,7 +357,15 @@ void Simulation::restart(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError("--restart " + path + ": cannot read the file");
   try {
-    if (getString(in) != kMagic) throw std::runtime_error("not a demShear checkpoint");
+    const std::string magic = getString(in);
+    const std::string family = "demShear-checkpoint-";
+    if (magic != kMagic) {
+      if (magic.compare(0, family.size(), family) == 0)
+        throw ConfigError("--restart " + path + " was written by another version of demShear (checkpoint format " +
+                          magic.substr(family.size()) + "; this version reads format " +
+                          std::string(kMagic).substr(family.size()) + "): run the point again from the start");
+      throw std::runtime_error("not a demShear checkpoint");
+    }
     const std::string fp = getString(in);
     if (fp != cfg_.fingerprint())
       throw ConfigError("--restart " + path + " was written by a run with other settings:\n  file: " + fp +

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "Simulation.hpp"
 
@@ -77,6 +78,28 @@ TEST(Simulation, RestartEqualsTheUninterruptedRun) {
   EXPECT_EQ(full.particles().vx, resumed.particles().vx);
   EXPECT_FALSE(std::filesystem::exists(b.output + "/checkpoint.bin"));  // finished: removed
   EXPECT_TRUE(std::filesystem::exists(b.output + "/summary.json"));
+}
+
+TEST(Simulation, RestartFromAnotherCheckpointFormatNamesBothFormats) {
+  RunConfig b = small("demShearRestartF");
+  std::filesystem::create_directories(b.output);
+  const std::string path = b.output + "/old.bin";
+  {
+    std::ofstream o(path, std::ios::binary);
+    const std::string magic = "demShear-checkpoint-2";
+    const std::uint64_t n = magic.size();
+    o.write(reinterpret_cast<const char*>(&n), sizeof n);
+    o.write(magic.data(), std::streamsize(n));
+  }
+  Simulation s(b);
+  try {
+    s.restart(path);
+    FAIL() << "an old checkpoint was accepted";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("another version"), std::string::npos) << what;
+    EXPECT_NE(what.find("format 2"), std::string::npos) << what;
+  }
 }
 
 TEST(Simulation, RestartFromAnotherConfigurationIsRefused) {
