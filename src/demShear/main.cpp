@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include "Ranks.hpp"
@@ -47,6 +49,17 @@ BenchResult benchmark(RunConfig c, long steps, int threads) {
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return {double(steps) * double(sim.particles().size()) / s, sim.timeStep(),
           3600.0 * double(steps) * sim.timeStep() * c.gammaDotHat / s};
+}
+
+/// Two single-thread runs at once, one on each CPU: what the machine gives
+/// two independent workers (faster, slower). A fixed split of the work
+/// between two threads waits for the slower CPU: at most twice its speed.
+std::pair<double, double> sideBySide(const RunConfig& c, long steps) {
+  BenchResult a{0, 0, 0}, b{0, 0, 0};
+  std::thread other([&] { b = benchmark(c, steps, 1); });
+  a = benchmark(c, steps, 1);
+  other.join();
+  return {std::max(a.particleSteps, b.particleSteps), std::min(a.particleSteps, b.particleSteps)};
 }
 
 }  // namespace
@@ -289,6 +302,7 @@ int main(int argc, char** argv) {
         if (r.particleSteps > best.particleSteps) best = r;
       };
       std::vector<double> ratios;
+      std::vector<std::pair<double, double>> pairs;
       for (int r = 0; r < benchRepeats; ++r) {
         const BenchResult one = benchmark(c, benchSteps, 1);
         keepFastest(lub1, one);
@@ -296,6 +310,7 @@ int main(int argc, char** argv) {
           const BenchResult two = benchmark(c, benchSteps, 2);
           keepFastest(lub2, two);
           ratios.push_back(two.particleSteps / one.particleSteps);
+          pairs.push_back(sideBySide(c, benchSteps));
         }
         keepFastest(exp1, benchmark(expl, benchSteps, 1));
         keepFastest(dry1, benchmark(dry, benchSteps, 1));
@@ -318,6 +333,13 @@ int main(int argc, char** argv) {
         std::printf("  2 threads / 1 thread, run by run:");
         for (double q : ratios) std::printf(" %.2fx", q);
         std::printf("\n");
+        // the host's share: two independent 1-thread runs at once
+        std::printf("  two 1-thread runs side by side (the two CPUs), run by run:");
+        for (const auto& [fast, slow] : pairs) std::printf(" %.2fe6+%.2fe6", fast / 1e6, slow / 1e6);
+        double bestSlow = 0.0;
+        for (const auto& pr : pairs) bestSlow = std::max(bestSlow, pr.second);
+        std::printf("\n  a fixed 2-thread split waits for the slower CPU: at most 2 x %.3e = %.2fx the fastest 1-thread run\n",
+                    bestSlow, 2.0 * bestSlow / lub1.particleSteps);
       }
       std::snprintf(buf, sizeof buf, "(implicit: %.2fx the strain rate of work)", lub1.strainPerHour / exp1.strainPerHour);
       line("lubricated explicit, 1 thread", exp1, buf);
