@@ -340,6 +340,8 @@ void Simulation::writeCheckpoint(const std::string& path) const {
           putVec(o, *v);
         putVec(o, list_.rowStart);
         putVec(o, list_.partner);
+        putVec(o, list_.margin);
+        putVec(o, list_.range2);
         putVec(o, list_.workStart);
         for (auto* v : {&list_.hx, &list_.hy, &list_.hz}) putVec(o, *v);
         for (auto* v : {&ff_.fx, &ff_.fy, &ff_.fz, &ff_.tx, &ff_.ty, &ff_.tz}) putVec(o, *v);
@@ -393,6 +395,8 @@ void Simulation::restart(const std::string& path) {
     for (std::size_t i = 0; i < n; ++i) p_.setRadius(i, p_.radius[i]);
     getVec(in, list_.rowStart);
     getVec(in, list_.partner);
+    getVec(in, list_.margin);
+    getVec(in, list_.range2);
     getVec(in, list_.workStart);
     for (auto* v : {&list_.hx, &list_.hy, &list_.hz}) getVec(in, *v);
     for (auto* v : {&ff_.fx, &ff_.fy, &ff_.fz, &ff_.tx, &ff_.ty, &ff_.tz}) getVec(in, *v);

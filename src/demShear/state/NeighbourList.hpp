@@ -36,6 +36,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 #include "Box.hpp"
@@ -142,7 +143,7 @@ class NeighbourList {
     std::vector<double> rowWork(n);
     struct Rows {
       std::vector<std::uint32_t> partner;
-      std::vector<double> hx, hy, hz;
+      std::vector<double> margin, range2, hx, hy, hz;
     };
     int threads = 1;
 #ifdef _OPENMP
@@ -157,7 +158,7 @@ class NeighbourList {
 #endif
       Rows& mine = parts[std::size_t(t)];
       std::vector<std::size_t> cells;
-      std::vector<std::pair<double, std::uint32_t>> row;  // (margin, j)
+      std::vector<std::tuple<double, std::uint32_t, double>> row;  // (margin, j, range)
       const std::size_t first = n * std::size_t(t) / std::size_t(threads);
       const std::size_t last = n * std::size_t(t + 1) / std::size_t(threads);
       for (std::size_t i = first; i < last; ++i) {
@@ -166,16 +167,21 @@ class NeighbourList {
         grid.forEachLaterCandidate(p, box, i, cells, [&](std::size_t j, const Vec3& rij) {
           const double range = pairRange(p, i, j);
           const double r2 = rij.squaredNorm();
-          if (r2 < (range + skin) * (range + skin)) row.emplace_back(rij.norm() - range, std::uint32_t(j));
+          if (r2 < (range + skin) * (range + skin)) row.emplace_back(rij.norm() - range, std::uint32_t(j), range);
           if (r2 < range * range) ++interacting;
         });
         // nearest to their range first: the force loop stops at the first
         // pair it may skip (margin > moved())
         std::sort(row.begin(), row.end());
-        for (const auto& [m, j] : row) {
+        for (const auto& [m, j, range] : row) {
           mine.partner.push_back(j);
+          mine.margin.push_back(m);
+          mine.range2.push_back(range * range);
+          // history carried over for pairs in range; out of range the force
+          // loop skips the pair until it may be back, so it is dropped here,
+          // as the loop would
           double h0 = 0.0, h1 = 0.0, h2 = 0.0;
-          if (haveOld) {
+          if (haveOld && m <= 0.0) {
             auto b = oldPartner.begin() + oldStart[i], e = oldPartner.begin() + oldStart[i + 1];
             auto it = std::find(b, e, j);  // rows are short
             if (it != e) {
@@ -199,13 +205,15 @@ class NeighbourList {
       rowStart[i + 1] += rowStart[i];
       workStart[i + 1] = workStart[i] + rowWork[i];
     }
-    for (auto* v : {&hx, &hy, &hz}) v->resize(rowStart[n]);
+    for (auto* v : {&margin, &range2, &hx, &hy, &hz}) v->resize(rowStart[n]);
     partner.resize(rowStart[n]);
 #pragma omp parallel for schedule(static, 1) num_threads(threads)
     for (int t = 0; t < threads; ++t) {
       const Rows& part = parts[std::size_t(t)];
       const std::size_t at = rowStart[n * std::size_t(t) / std::size_t(threads)];
       std::copy(part.partner.begin(), part.partner.end(), partner.begin() + long(at));
+      std::copy(part.margin.begin(), part.margin.end(), margin.begin() + long(at));
+      std::copy(part.range2.begin(), part.range2.end(), range2.begin() + long(at));
       std::copy(part.hx.begin(), part.hx.end(), hx.begin() + long(at));
       std::copy(part.hy.begin(), part.hy.end(), hy.begin() + long(at));
       std::copy(part.hz.begin(), part.hz.end(), hz.begin() + long(at));
@@ -214,9 +222,9 @@ class NeighbourList {
     ++builds;
   }
 
-  /// Take the current state as the build's: the reference of the rebuild
-  /// criterion, and each pair's range and margin (a list read back from a
-  /// checkpoint was built at exactly this state)
+  /// Take the current state as the reference of the rebuild criterion and
+  /// of the margins (a list read back from a checkpoint was built at exactly
+  /// this state)
   void markBuilt(const Particles& p, const LeesEdwardsBox& box) {
     ux_.assign(p.size(), 0.0);
     uy_.assign(p.size(), 0.0);
@@ -224,26 +232,6 @@ class NeighbourList {
     strain0_ = box.strain;
     moved_ = 0.0;
     generation = nextGeneration();
-    range2.resize(partner.size());
-    margin.resize(partner.size());
-    const double off = box.offset();
-    const long rows = long(rowStart.size()) - 1;
-#pragma omp parallel for schedule(static)
-    for (long li = 0; li < rows; ++li) {
-      const std::size_t i = std::size_t(li);
-      for (std::uint32_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
-        const std::size_t j = partner[k];
-        Vec3 rij;
-        double dvx;
-        box.minimumImage(p.position(i), p.position(j), rij, dvx, off);
-        const double range = pairRange(p, i, j);
-        range2[k] = range * range;
-        margin[k] = rij.norm() - range;
-        // out of range: the force loop skips the pair until it may be back in
-        // range, so its contact history is dropped here, as the loop would
-        if (margin[k] > 0.0) hx[k] = hy[k] = hz[k] = 0.0;
-      }
-    }
   }
 
   /// Interaction range of a pair: a_i + a_j + gapFactor d_ij
