@@ -95,10 +95,7 @@ struct Integrator {
       p.x[i] = r.x();
       p.y[i] = r.y();
       p.z[i] = r.z();
-      // peculiar velocity: the list accounts for the affine part by the strain
-      if (track)
-        localMax = std::max(localMax, list.addDisplacement(i, dt * (p.vx[i] - box.streaming(p.y[i])),
-                                                           dt * p.vy[i], dt * p.vz[i]));
+      if (track) localMax = std::max(localMax, list.addStep(p, box, i, dt));
     });
     return list.needsRebuild(p.size(), maxU2, box);
   }

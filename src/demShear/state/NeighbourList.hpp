@@ -95,6 +95,13 @@ class NeighbourList {
     return ux_[i] * ux_[i] + uy_[i] * uy_[i] + uz_[i] * uz_[i];
   }
 
+  /// addDisplacement for particle i moving with its velocity over a step dt
+  /// that has just ended: the velocity minus the streaming velocity at its
+  /// new height (the affine part is the criterion's strain term)
+  double addStep(const Particles& p, const LeesEdwardsBox& box, std::size_t i, double dt) noexcept {
+    return addDisplacement(i, dt * (p.vx[i] - box.streaming(p.y[i])), dt * p.vy[i], dt * p.vz[i]);
+  }
+
   /// After a step's addDisplacement of every particle: can a pair have come
   /// within its range unseen? maxU2 is the largest value they returned.
   /// Updates moved().
@@ -116,9 +123,7 @@ class NeighbourList {
   bool needsRebuild(const Particles& p, const LeesEdwardsBox& box, double dt) {
     if (!tracks(p.size())) return true;
     double maxU2 = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      maxU2 = std::max(maxU2, addDisplacement(i, dt * (p.vx[i] - box.streaming(p.y[i])), dt * p.vy[i],
-                                              dt * p.vz[i]));
+    for (std::size_t i = 0; i < p.size(); ++i) maxU2 = std::max(maxU2, addStep(p, box, i, dt));
     return needsRebuild(p.size(), maxU2, box);
   }
 
