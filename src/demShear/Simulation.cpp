@@ -282,7 +282,8 @@ void Simulation::writeResults() const {
 
 namespace {
 
-const char kMagic[] = "demShear-checkpoint-3";
+// 4: damper slabs by the lower sphere (two colours), dampers by row chunk
+const char kMagic[] = "demShear-checkpoint-4";
 
 template <class T>
 void put(std::ostream& o, const T& v) {

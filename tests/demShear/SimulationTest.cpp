@@ -86,7 +86,7 @@ TEST(Simulation, RestartFromAnotherCheckpointFormatNamesBothFormats) {
   const std::string path = b.output + "/old.bin";
   {
     std::ofstream o(path, std::ios::binary);
-    const std::string magic = "demShear-checkpoint-2";
+    const std::string magic = "demShear-checkpoint-3";
     const std::uint64_t n = magic.size();
     o.write(reinterpret_cast<const char*>(&n), sizeof n);
     o.write(magic.data(), std::streamsize(n));
@@ -98,7 +98,7 @@ TEST(Simulation, RestartFromAnotherCheckpointFormatNamesBothFormats) {
   } catch (const ConfigError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("another version"), std::string::npos) << what;
-    EXPECT_NE(what.find("format 2"), std::string::npos) << what;
+    EXPECT_NE(what.find("format 3"), std::string::npos) << what;
   }
 }
 

@@ -35,12 +35,15 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
   if (int(buffers_.size()) != nThreads) buffers_.assign(nThreads, {});
   const bool implicitNormal = Lub && implicitNormalLubrication;
   if (implicitNormal) {
-    // slabs no thinner than the largest range, three colours, and an even
-    // number of slabs per colour where the box allows it, so that two threads
-    // share each colour evenly (the count follows from the box alone, never
-    // from the thread count: the sweep order must not depend on it)
-    const int perColour = int(box.L.z() / list.cutoff) / 3;
-    slabs_ = perColour >= 1 ? 3 * (perColour >= 2 ? perColour - perColour % 2 : 1) : 1;
+    // an even number of slabs no thinner than the largest range, a multiple
+    // of 4 where the box allows it (then two threads share each colour evenly,
+    // and in the first colour each touches only its own half of the box); the
+    // count follows from the box alone, never from the thread count: the
+    // sweep order must not depend on it
+    // (a hair thicker than the cutoff: a pair of spheres just in range must
+    // not reach a slab beyond the next by the round-off of z S/L)
+    const int fit = int(box.L.z() / (list.cutoff * (1.0 + 1e-9)));
+    slabs_ = fit >= 4 ? fit - fit % 4 : (fit >= 2 ? 2 : 1);
     if (int(dampers_.size()) != nThreads) dampers_.assign(nThreads, {});
   }
   const double slabsPerLength = double(slabs_) / box.L.z();
@@ -160,7 +163,9 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
             // pair's factors (the coefficient functions of PairForces.hpp)
             const double inverseGap = 1.0 / lubricationGap(lubrication, g.h, g.dij);
             l.tangential = -(pc[k].lub.tangential * std::log(g.dij * inverseGap)) * vt;
-            const int slab = std::min(slabs_ - 1, int(p.z[i] * slabsPerLength));
+            // the slab of the lower sphere: the upper one is in the same or the next slab
+            const double zLower = rij.z() > 0.0 ? p.z[j] : ri.z();
+            const int slab = std::min(slabs_ - 1, int(zLower * slabsPerLength));
             // the exponential integrator's factors over the half step h, y = c h/m_eff:
             // v_n -> v_n exp(-y) + a_n h (phi1(y) - exp(-y)), phi1(y) = (1 - e^-y)/y
             const double y = pc[k].lub.normal * inverseGap * h * pc[k].invMEff;
@@ -277,7 +282,7 @@ void ForceField::dampNormalLubrication(Particles& p, PairSums& sums, bool withSu
 #ifdef _OPENMP
   nThreads = omp_get_max_threads();
 #endif
-  const int colours = slabs_ >= 3 ? 3 : 1;
+  const int colours = slabs_ >= 2 ? 2 : 1;
   if (withSums)  // the stress of the sweep needs what a sampled compute() kept
     for (const auto& segment : dampers_)
       for (const DamperSlab& d : segment)
@@ -293,7 +298,7 @@ void ForceField::dampNormalLubrication(Particles& p, PairSums& sums, bool withSu
 #pragma omp parallel num_threads(nThreads)
   {
     for (int c = 0; c < colours; ++c) {
-      // slabs c, c + 3, ...: no particle in common (implicit barrier after each colour)
+      // slabs c, c + 2, ...: no particle in common (implicit barrier after each colour)
 #pragma omp for schedule(static)
       for (int k = 0; k < slabs_ / colours; ++k) {
         const std::size_t slab = std::size_t(c + colours * k);

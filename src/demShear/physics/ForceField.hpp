@@ -116,12 +116,16 @@ class ForceField {
   /// adds the fluid virial and Fig. 4 force bins of these forces to `sums`
   /// when `withSums`. Does nothing for explicit or no lubrication.
   ///
-  /// Order: the pairs are grouped by the z slab of particle i, slabs at
-  /// least one interaction range thick, their number 3 times an even number
-  /// where the box is thick enough (so two threads share each colour evenly),
-  /// else 3, or a single slab in a thin box. A pair of slab s touches only slabs s-1,
-  /// s, s+1, so the slabs s = c mod 3 of one colour c share no particle and
-  /// run concurrently (each thread the slabs of its own z range); the
+  /// Order: the pairs are grouped by the z slab of their lower sphere, slabs
+  /// at least one interaction range thick, their number a multiple of 4
+  /// where the box is thick enough (so that two threads share each colour
+  /// evenly), else 2, or a single slab in a thin box. A pair of slab s
+  /// touches only slabs s and s+1 (periodically), so with an even number of
+  /// slabs the slabs s = c mod 2 of one colour c share no particle and run
+  /// concurrently, each thread the slabs of its own z range (two threads: in
+  /// colour 0 each touches only its own half of the box, in colour 1 only the
+  /// pairs across the two planes where the halves meet are shared; three
+  /// colours of slabs grouped by one sphere shared twice as many); the
   /// colours run one after the other, and each slab takes its pairs in row
   /// order. Every particle sees the same sequence of updates for any thread
   /// count and the sums are added slab by slab: neither the velocities nor
