@@ -12,16 +12,27 @@ namespace demShear {
 PairSums ForceField::compute(const Particles& p, const LeesEdwardsBox& box, NeighbourList& list,
                              double dt, bool withSums) {
   // runtime flags become template parameters: no branches in the pair loop
+  return dispatch(p, box, list, dt, withSums, nullptr, nullptr);
+}
+
+PairSums ForceField::computeKickDamp(Particles& p, const LeesEdwardsBox& box, NeighbourList& list,
+                                     double dt, bool withSums, const OwnedBody& kick) {
+  return dispatch(p, box, list, dt, withSums, &p, &kick);
+}
+
+PairSums ForceField::dispatch(const Particles& p, const LeesEdwardsBox& box, NeighbourList& list,
+                              double dt, bool withSums, Particles* moved, const OwnedBody* kick) {
   if (withLubrication)
-    return withSums ? computeImpl<true, true>(p, box, list, dt)
-                    : computeImpl<true, false>(p, box, list, dt);
-  return withSums ? computeImpl<false, true>(p, box, list, dt)
-                  : computeImpl<false, false>(p, box, list, dt);
+    return withSums ? computeImpl<true, true>(p, box, list, dt, moved, kick)
+                    : computeImpl<true, false>(p, box, list, dt, moved, kick);
+  return withSums ? computeImpl<false, true>(p, box, list, dt, moved, kick)
+                  : computeImpl<false, false>(p, box, list, dt, moved, kick);
 }
 
 template <bool Lub, bool Sums>
 PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
-                                 NeighbourList& list, double dt) {
+                                 NeighbourList& list, double dt, Particles* moved,
+                                 const OwnedBody* kick) {
   const std::size_t n = p.size();
   // the list's pair ranges are the ones of this force field
   if (list.gapFactor != gapFactor() || list.margin.size() != list.partner.size())
@@ -50,7 +61,7 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
   halfStep_ = 0.5 * dt;  // the dampers' half step
   std::vector<PairSums> sums(nThreads);
   const double offset = box.offset();
-  const double moved = list.moved();
+  const double listMoved = list.moved();
 
   // Rows split so that each thread gets the same estimated work (rows of a
   // half list shrink with i, and rows differ in how many of their pairs
@@ -75,6 +86,14 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
   // own core's cache.
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   const std::size_t flags = 6 * n;
+  std::vector<double> * const out[6] = {&fx, &fy, &fz, &tx, &ty, &tz};
+  for (auto* v : out) v->resize(n);
+  // the sums of a damper sweep in the same region (see computeKickDamp)
+  const bool sweep = kick && hasDampers();
+  std::vector<PairSums> sweepSums(sweep && Sums ? std::size_t(slabs_) : 0);
+  // One parallel region: the pair loop, then (after a barrier) each thread
+  // adds up the forces of its own rows, then kicks them (computeKickDamp),
+  // and after another barrier the damper sweep
 #pragma omp parallel num_threads(nThreads)
   {
     int t = 0;
@@ -113,7 +132,7 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
         // this and the rest of the row (sorted by margin) out of range since
         // the build (see NeighbourList): never in contact since, so no history
         // to drop either
-        if (list.margin[k] > moved) break;
+        if (list.margin[k] > listMoved) break;
         const std::size_t j = list.partner[k];
         double dx = ri.x() - p.x[j], dy = ri.y() - p.y[j], dz = ri.z() - p.z[j], dvx;
         box.minimumImage(dx, dy, dz, dvx, offset);
@@ -214,19 +233,11 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
       f[5 * n + i] += Tsum.z();
     }
     sums[t] = s;
-  }
+#pragma omp barrier
 
-  // reduce in thread order (the same order for every particle and step),
-  // each thread its own rows, block by block: only the buffers of the
-  // threads that wrote to a block are read, and cleared
-  std::vector<double> * const out[6] = {&fx, &fy, &fz, &tx, &ty, &tz};
-  for (auto* v : out) v->resize(n);
-#pragma omp parallel num_threads(nThreads)
-  {
-    int t = 0;
-#ifdef _OPENMP
-    t = omp_get_thread_num();
-#endif
+    // reduce in thread order (the same order for every particle and step),
+    // each thread its own rows, block by block: only the buffers of the
+    // threads that wrote to a block are read, and cleared
     std::vector<double*> writers;
     writers.reserve(std::size_t(nThreads));
     for (std::size_t i0 = rowBegin[t]; i0 < rowBegin[t + 1];) {
@@ -246,9 +257,17 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
       }
       i0 = i1;
     }
+    if (kick) {
+      (*kick)(rowBegin[t], rowBegin[t + 1]);  // this thread's particles: their forces are summed
+      if (sweep) {
+#pragma omp barrier
+        sweepDampers(*moved, Sums ? &sweepSums : nullptr);
+      }
+    }
   }
   PairSums total;
   for (const PairSums& s : sums) total += s;
+  for (const PairSums& s : sweepSums) total += s;  // in slab order
   return total;
 }
 
@@ -275,67 +294,75 @@ void ForceField::updatePairConstants(const Particles& p, const NeighbourList& li
   constantsParams_ = lubrication;
 }
 
+bool ForceField::hasDampers() const {
+  return withLubrication && implicitNormalLubrication && !dampers_.empty();
+}
+
 void ForceField::dampNormalLubrication(Particles& p, PairSums& sums, bool withSums) {
-  if (!withLubrication || !implicitNormalLubrication || dampers_.empty()) return;
-  const double h = halfStep_;
+  if (!hasDampers()) return;
   int nThreads = 1;
 #ifdef _OPENMP
   nThreads = omp_get_max_threads();
 #endif
-  const int colours = slabs_ >= 2 ? 2 : 1;
   if (withSums)  // the stress of the sweep needs what a sampled compute() kept
     for (const auto& segment : dampers_)
       for (const DamperSlab& d : segment)
         if (d.samples.size() != d.dampers.size())
           throw std::logic_error("ForceField: a sampled damper sweep needs a sampled compute() before it");
+  std::vector<PairSums> part(withSums ? std::size_t(slabs_) : 0);
+#pragma omp parallel num_threads(nThreads)
+  sweepDampers(p, withSums ? &part : nullptr);
+  for (const PairSums& s : part) sums += s;  // in slab order
+}
+
+void ForceField::sweepDampers(Particles& p, std::vector<PairSums>* part) {
+  if (!hasDampers()) return;
+  const double h = halfStep_;
+  const int colours = slabs_ >= 2 ? 2 : 1;
+  const bool withSums = part != nullptr;  // the caller checked that compute() kept the samples
   // Sums per slab, added in slab order: the same whichever thread did a slab.
   // The slabs of a colour are split in z order (static): a thread sweeps the
   // slabs of its own z range, where, the particles being numbered by
   // position, its rows built the dampers and its kicks move the particles, so
   // the dampers and velocities stay in its core's cache. (Handing the slabs
   // out dynamically was 1.2-1.5x slower on 2 threads here.)
-  std::vector<PairSums> part(withSums ? std::size_t(slabs_) : 0);
-#pragma omp parallel num_threads(nThreads)
-  {
-    for (int c = 0; c < colours; ++c) {
-      // slabs c, c + 2, ...: no particle in common (implicit barrier after each colour)
+  for (int c = 0; c < colours; ++c) {
+    // slabs c, c + 2, ...: no particle in common (implicit barrier after each colour)
 #pragma omp for schedule(static)
-      for (int k = 0; k < slabs_ / colours; ++k) {
-        const std::size_t slab = std::size_t(c + colours * k);
-        PairSums* s = withSums ? &part[slab] : nullptr;
-        for (const std::vector<DamperSlab>& segment : dampers_) {  // threads' rows in order
-          if (slab >= segment.size()) continue;
-          const DamperSlab& slabDampers = segment[slab];
-          for (std::size_t m = 0; m < slabDampers.dampers.size(); ++m) {
-            const Damper& d = slabDampers.dampers[m];
-            const double imi = p.invMass[d.i], imj = p.invMass[d.j];
-            const double vn = (p.vx[d.i] - p.vx[d.j] - d.dvx) * d.n.x() +
-                              (p.vy[d.i] - p.vy[d.j]) * d.n.y() + (p.vz[d.i] - p.vz[d.j]) * d.n.z();
-            // relative normal acceleration by the explicit forces of the kick just made
-            const double an = (fx[d.i] * imi - fx[d.j] * imj) * d.n.x() +
-                              (fy[d.i] * imi - fy[d.j] * imj) * d.n.y() +
-                              (fz[d.i] * imi - fz[d.j] * imj) * d.n.z();
-            // v -> v exp(-y) + a h (phi1(y) - exp(-y)); J = impulse on i
-            const double J = d.decayM * vn + d.gainM * an;
-            const Vec3 Jn = J * d.n;
-            p.vx[d.i] += Jn.x() * imi;
-            p.vy[d.i] += Jn.y() * imi;
-            p.vz[d.i] += Jn.z() * imi;
-            p.vx[d.j] -= Jn.x() * imj;
-            p.vy[d.j] -= Jn.y() * imj;
-            p.vz[d.j] -= Jn.z() * imj;
-            if (s) {
-              const DamperSample& e = slabDampers.samples[m];
-              const Vec3 F = Jn / h;  // the half step's mean normal lubrication force on i
-              s->fluidVirial += (e.r * d.n) * F.transpose();
-              s->lubByAngle[angleBin(d.n.x(), d.n.y())] += (F + e.tangential).norm();
-            }
+    for (int k = 0; k < slabs_ / colours; ++k) {
+      const std::size_t slab = std::size_t(c + colours * k);
+      PairSums* s = withSums ? &(*part)[slab] : nullptr;
+      for (const std::vector<DamperSlab>& segment : dampers_) {  // threads' rows in order
+        if (slab >= segment.size()) continue;
+        const DamperSlab& slabDampers = segment[slab];
+        for (std::size_t m = 0; m < slabDampers.dampers.size(); ++m) {
+          const Damper& d = slabDampers.dampers[m];
+          const double imi = p.invMass[d.i], imj = p.invMass[d.j];
+          const double vn = (p.vx[d.i] - p.vx[d.j] - d.dvx) * d.n.x() +
+                            (p.vy[d.i] - p.vy[d.j]) * d.n.y() + (p.vz[d.i] - p.vz[d.j]) * d.n.z();
+          // relative normal acceleration by the explicit forces of the kick just made
+          const double an = (fx[d.i] * imi - fx[d.j] * imj) * d.n.x() +
+                            (fy[d.i] * imi - fy[d.j] * imj) * d.n.y() +
+                            (fz[d.i] * imi - fz[d.j] * imj) * d.n.z();
+          // v -> v exp(-y) + a h (phi1(y) - exp(-y)); J = impulse on i
+          const double J = d.decayM * vn + d.gainM * an;
+          const Vec3 Jn = J * d.n;
+          p.vx[d.i] += Jn.x() * imi;
+          p.vy[d.i] += Jn.y() * imi;
+          p.vz[d.i] += Jn.z() * imi;
+          p.vx[d.j] -= Jn.x() * imj;
+          p.vy[d.j] -= Jn.y() * imj;
+          p.vz[d.j] -= Jn.z() * imj;
+          if (s) {
+            const DamperSample& e = slabDampers.samples[m];
+            const Vec3 F = Jn / h;  // the half step's mean normal lubrication force on i
+            s->fluidVirial += (e.r * d.n) * F.transpose();
+            s->lubByAngle[angleBin(d.n.x(), d.n.y())] += (F + e.tangential).norm();
           }
         }
       }
     }
   }
-  for (const PairSums& s : part) sums += s;  // in slab order
 }
 
 namespace {
@@ -381,13 +408,5 @@ void ForceField::unpackDampers(const std::vector<double>& packed) {
   }
 }
 
-template PairSums ForceField::computeImpl<true, true>(const Particles&, const LeesEdwardsBox&,
-                                                      NeighbourList&, double);
-template PairSums ForceField::computeImpl<true, false>(const Particles&, const LeesEdwardsBox&,
-                                                       NeighbourList&, double);
-template PairSums ForceField::computeImpl<false, true>(const Particles&, const LeesEdwardsBox&,
-                                                       NeighbourList&, double);
-template PairSums ForceField::computeImpl<false, false>(const Particles&, const LeesEdwardsBox&,
-                                                        NeighbourList&, double);
 
 }  // namespace demShear

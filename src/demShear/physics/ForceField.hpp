@@ -31,6 +31,8 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -109,6 +111,16 @@ class ForceField {
   PairSums compute(const Particles& p, const LeesEdwardsBox& box, NeighbourList& list, double dt,
                    bool withSums = true);
 
+  /// body(begin, end) for a thread's own particles [begin, end) (see ownedParticles)
+  using OwnedBody = std::function<void(std::size_t, std::size_t)>;
+  /// compute(), then in the same parallel region `kick` on each thread for
+  /// the particles it owns as soon as their forces are summed, then the
+  /// damper sweep of dampNormalLubrication(p, sums, withSums): the half of
+  /// a step after the drift with one fork and join instead of three. The
+  /// returned sums hold those of the sweep.
+  PairSums computeKickDamp(Particles& p, const LeesEdwardsBox& box, NeighbourList& list, double dt,
+                           bool withSums, const OwnedBody& kick);
+
   /// The implicit normal lubrication over a half step h = dt/2 of the last
   /// compute(), right after a half kick by the forces held here, on the
   /// pairs that compute() found (their decay factors computed there, once for
@@ -132,6 +144,16 @@ class ForceField {
   /// the sums depend on which thread took which slab.
   void dampNormalLubrication(Particles& p, PairSums& sums, bool withSums);
 
+  /// Whether dampNormalLubrication has dampers to sweep
+  bool hasDampers() const;
+  /// The sweep of dampNormalLubrication inside a parallel region that is
+  /// running: every thread of the region calls it (its worksharing loops and
+  /// barriers bind to that region; outside any region it runs on the calling
+  /// thread alone); adds to (*part)[slab] when part is not null (sampled
+  /// compute() only). Ends with a barrier: the velocities are final for all
+  /// threads when it returns.
+  void sweepDampers(Particles& p, std::vector<PairSums>* part);
+
   /// The particles [begin, end) of thread t of `threads` (its rows in the
   /// last compute(), the particles whose forces it summed; an even split
   /// before the first compute or for another thread count). The integrator
@@ -149,9 +171,13 @@ class ForceField {
   void unpackDampers(const std::vector<double>& packed);
 
  private:
+  /// compute() with, when `kick` is not null, computeKickDamp's kick and
+  /// sweep of `moved` (the same particles as p)
+  PairSums dispatch(const Particles& p, const LeesEdwardsBox& box, NeighbourList& list, double dt,
+                    bool withSums, Particles* moved, const OwnedBody* kick);
   template <bool Lub, bool Sums>
   PairSums computeImpl(const Particles& p, const LeesEdwardsBox& box, NeighbourList& list,
-                       double dt);
+                       double dt, Particles* moved, const OwnedBody* kick);
   static constexpr std::size_t kBlock = 64;  ///< particles per written-to flag
   static constexpr std::size_t kPad = 8;     ///< a cache line after the flags
   std::vector<std::vector<double>> buffers_;  ///< per thread: 6 N forces, N/kBlock flags, kPad

@@ -55,30 +55,22 @@ struct Integrator {
 
   /// One full step; the pair sums (stress, fabric) of its forces, filled
   /// only when `withSums`. Assumes ff holds the forces of the current state.
+  /// The same as kick, dampNormalLubrication, drift, (list build),
+  /// compute, kick, dampNormalLubrication one after the other, in two
+  /// parallel regions instead of seven (a fork and join here costs about two
+  /// barriers, and every synchronisation waits for the slower core).
   PairSums step(Particles& p, LeesEdwardsBox& box, NeighbourList& list, ForceField& ff,
                 bool withSums) const {
-    PairSums unused;
-    kick(p, ff);
-    ff.dampNormalLubrication(p, unused, false);
-    if (drift(p, box, ff, list)) list.build(p, box);
-    PairSums sums = ff.compute(p, box, list, dt, withSums);
-    kick(p, ff);
-    // the sampled stress: the normal lubrication of this half step
-    ff.dampNormalLubrication(p, sums, withSums);
-    return sums;
+    if (kickDampDrift(p, box, ff, list)) list.build(p, box);
+    const ForceField::OwnedBody kickOwned = [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) kickOne(p, ff, i);
+    };
+    // the sampled stress: the normal lubrication of the second half step
+    return ff.computeKickDamp(p, box, list, dt, withSums, kickOwned);
   }
 
   void kick(Particles& p, const ForceField& f) const {
-    const double h = 0.5 * dt;
-    forOwned(p, f, [&](std::size_t i) {
-      const double im = h * p.invMass[i], iI = h * p.invInertia[i];
-      p.vx[i] += im * f.fx[i];
-      p.vy[i] += im * f.fy[i];
-      p.vz[i] += im * f.fz[i];
-      p.wx[i] += iI * f.tx[i];
-      p.wy[i] += iI * f.ty[i];
-      p.wz[i] += iI * f.tz[i];
-    });
+    forOwned(p, f, [&](std::size_t i) { kickOne(p, f, i); });
   }
 
   /// Move the particles by dt and add their peculiar displacements to the
@@ -90,17 +82,67 @@ struct Integrator {
     const bool track = list.tracks(p.size());
     double maxU2 = 0.0;
     forOwned(p, f, maxU2, [&](std::size_t i, double& localMax) {
-      Vec3 r(p.x[i] + dt * p.vx[i], p.y[i] + dt * p.vy[i], p.z[i] + dt * p.vz[i]);
-      box.wrap(r, p.vx[i], off);
-      p.x[i] = r.x();
-      p.y[i] = r.y();
-      p.z[i] = r.z();
-      if (track) localMax = std::max(localMax, list.addStep(p, box, i, dt));
+      localMax = std::max(localMax, driftOne(p, box, list, i, off, track));
     });
     return list.needsRebuild(p.size(), maxU2, box);
   }
 
  private:
+  /// kick, dampNormalLubrication and drift in one parallel region (the sweep
+  /// ends with a barrier; without dampers a thread drifts the particles it
+  /// has just kicked); says whether the list must be rebuilt
+  bool kickDampDrift(Particles& p, LeesEdwardsBox& box, ForceField& ff, NeighbourList& list) const {
+    box.strain += box.gammaDot * dt;
+    const double off = box.offset();
+    const bool track = list.tracks(p.size());
+    const bool damp = ff.hasDampers();
+    const std::size_t n = p.size();
+    double maxU2 = 0.0;
+#pragma omp parallel reduction(max : maxU2)
+    {
+      int t = 0, threads = 1;
+#ifdef _OPENMP
+      t = omp_get_thread_num();
+      threads = omp_get_num_threads();
+#endif
+      const auto [begin, end] = ff.ownedParticles(t, threads, n);
+      for (std::size_t i = begin; i < end; ++i) kickOne(p, ff, i);
+      if (damp) {
+#pragma omp barrier
+        ff.sweepDampers(p, nullptr);
+      }
+      double m = 0.0;
+      for (std::size_t i = begin; i < end; ++i) m = std::max(m, driftOne(p, box, list, i, off, track));
+      maxU2 = std::max(maxU2, m);
+    }
+    return list.needsRebuild(n, maxU2, box);
+  }
+
+  /// Half kick of particle i by the forces held in f
+  void kickOne(Particles& p, const ForceField& f, std::size_t i) const {
+    const double h = 0.5 * dt;
+    const double im = h * p.invMass[i], iI = h * p.invInertia[i];
+    p.vx[i] += im * f.fx[i];
+    p.vy[i] += im * f.fy[i];
+    p.vz[i] += im * f.fz[i];
+    p.wx[i] += iI * f.tx[i];
+    p.wy[i] += iI * f.ty[i];
+    p.wz[i] += iI * f.tz[i];
+  }
+
+  /// Move particle i by dt (box offset `off`), and record its peculiar
+  /// displacement for the list when `track`: the squared length of its
+  /// displacement since the build, else 0
+  double driftOne(Particles& p, const LeesEdwardsBox& box, NeighbourList& list, std::size_t i,
+                  double off, bool track) const {
+    Vec3 r(p.x[i] + dt * p.vx[i], p.y[i] + dt * p.vy[i], p.z[i] + dt * p.vz[i]);
+    box.wrap(r, p.vx[i], off);
+    p.x[i] = r.x();
+    p.y[i] = r.y();
+    p.z[i] = r.z();
+    return track ? list.addStep(p, box, i, dt) : 0.0;
+  }
+
   /// body(i) for every particle, each on the thread that owns it in ff
   template <class Body>
   static void forOwned(const Particles& p, const ForceField& ff, Body body) {

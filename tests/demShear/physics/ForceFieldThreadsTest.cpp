@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "physics/ForceField.hpp"
 #include "physics/Integrator.hpp"
@@ -186,6 +187,55 @@ TEST(Integrator, EveryParticleMovesOnceWhateverTheThreadSplit) {
     long k = 1;
     while (!in.drift(p, box, s.ff, list)) ++k;
     EXPECT_NEAR(double(k + 1), double(expected), 1.0) << threads << " threads";  // drifts in all
+  }
+  omp_set_num_threads(omp_get_num_procs());
+}
+
+// Integrator::step does its phases in two parallel regions (kick, sweep and
+// drift in one; forces, kick and sweep in the other): the same state and
+// sums, bit for bit, as the phases called one after the other, each in its
+// own region, on 1 and 3 threads, with implicit, explicit and no lubrication.
+TEST(Integrator, StepEqualsItsPhasesOneAfterTheOther) {
+  for (const char* lub : {"implicit", "explicit", "none"}) {
+    for (int threads : {1, 3}) {
+      omp_set_num_threads(threads);
+      DenseShear s;
+      s.ff.withLubrication = std::string(lub) != "none";
+      s.ff.implicitNormalLubrication = std::string(lub) == "implicit";
+      s.list.gapFactor = s.ff.gapFactor();
+      s.list.build(s.p, s.box);
+      Integrator in;
+      in.dt = stableTimeStep(s.p, s.ff, 0.1);
+      s.ff.compute(s.p, s.box, s.list, in.dt, false);
+      DenseShear& fused = s;
+      DenseShear phases = s;
+      for (int k = 0; k < 40; ++k) {
+        const bool sampled = k % 3 == 0;
+        const PairSums a = in.step(fused.p, fused.box, fused.list, fused.ff, sampled);
+        PairSums unused;
+        in.kick(phases.p, phases.ff);
+        phases.ff.dampNormalLubrication(phases.p, unused, false);
+        if (in.drift(phases.p, phases.box, phases.ff, phases.list)) phases.list.build(phases.p, phases.box);
+        PairSums b = phases.ff.compute(phases.p, phases.box, phases.list, in.dt, sampled);
+        in.kick(phases.p, phases.ff);
+        phases.ff.dampNormalLubrication(phases.p, b, sampled);
+        ASSERT_EQ(a.contactVirial, b.contactVirial) << lub << ", step " << k;
+        ASSERT_EQ(a.fluidVirial, b.fluidVirial) << lub << ", step " << k;
+        ASSERT_EQ(a.contacts, b.contacts) << lub << ", step " << k;
+      }
+      EXPECT_EQ(fused.p.x, phases.p.x) << lub << ", " << threads << " threads";
+      EXPECT_EQ(fused.p.vx, phases.p.vx) << lub << ", " << threads << " threads";
+      EXPECT_EQ(fused.p.vz, phases.p.vz) << lub << ", " << threads << " threads";
+      EXPECT_EQ(fused.p.wy, phases.p.wy) << lub << ", " << threads << " threads";
+      EXPECT_EQ(fused.box.strain, phases.box.strain);
+      EXPECT_EQ(fused.list.hx, phases.list.hx) << lub << ", " << threads << " threads";
+      // the run did something: contacts, and for the lubricated cases a fluid stress
+      const PairSums last = in.step(fused.p, fused.box, fused.list, fused.ff, true);
+      EXPECT_GT(last.contacts, 10) << lub;
+      if (fused.ff.withLubrication) {
+        EXPECT_GT(last.fluidVirial.norm(), 0.0) << lub;
+      }
+    }
   }
   omp_set_num_threads(omp_get_num_procs());
 }
