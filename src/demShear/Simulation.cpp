@@ -282,7 +282,7 @@ void Simulation::writeResults() const {
 
 namespace {
 
-// 4: damper slabs by the lower sphere (two colours), dampers by row chunk
+// 4: damper slabs by the lower sphere of each pair (two colours)
 const char kMagic[] = "demShear-checkpoint-4";
 
 template <class T>

@@ -7,6 +7,7 @@
 //   demShear bench [--steps N] [--particles N] [--repeats N]
 #include <CLI/CLI.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -60,6 +61,84 @@ std::pair<double, double> sideBySide(const RunConfig& c, long steps) {
   a = benchmark(c, steps, 1);
   other.join();
   return {std::max(a.particleSteps, b.particleSteps), std::min(a.particleSteps, b.particleSteps)};
+}
+
+/// Synchronisations of an implicit lubricated step on 2 threads: two
+/// parallel regions (a fork and a join each), the barrier before each damper
+/// sweep, a barrier per colour of each sweep, the barrier before the force
+/// reduction (Integrator::step)
+constexpr int kSyncsPerStep = 11;
+
+/// What the host gives any 2-thread code that synchronises as often as a
+/// demShear step: a fixed amount of arithmetic (no memory traffic, nothing
+/// shared) done on 1 thread, then split over 2 threads that meet at a barrier
+/// after every `grain` seconds of one-thread work; the speed-up. A virtual
+/// CPU that the host takes away for a while stalls the other at the next
+/// barrier, which two independent runs side by side do not show.
+double synchronisedScaling(double grain) {
+  auto work = [](long n, double x) {
+    for (long k = 0; k < n; ++k) x = x * 0.9999999 + 1e-7 * std::sqrt(x + double(k));
+    return x;
+  };
+  using clock = std::chrono::steady_clock;
+  // grain in units of work, from a short calibration
+  long perGrain = 1000;
+  for (;;) {
+    const auto t0 = clock::now();
+    volatile double sink = work(perGrain, 1.0);
+    (void)sink;
+    if (std::chrono::duration<double>(clock::now() - t0).count() > 2e-3) break;
+    perGrain *= 2;
+  }
+  {
+    const auto t0 = clock::now();
+    volatile double sink = work(perGrain, 1.0);
+    (void)sink;
+    perGrain = std::max(2L, long(double(perGrain) * grain / std::chrono::duration<double>(clock::now() - t0).count()));
+  }
+  const long grains = std::max(10L, long(0.5 / grain));  // about half a second on one thread
+  double sink = 0.0;
+  auto t0 = clock::now();
+  for (long g = 0; g < grains; ++g) sink += work(perGrain, 1.0 + double(g));
+  const double one = std::chrono::duration<double>(clock::now() - t0).count();
+  t0 = clock::now();
+#pragma omp parallel num_threads(2) reduction(+ : sink)
+  for (long g = 0; g < grains; ++g) {
+    sink += work(perGrain / 2, 1.0 + double(g));
+#pragma omp barrier
+  }
+  const double two = std::chrono::duration<double>(clock::now() - t0).count();
+  volatile double keep = sink;  // the work is not optimised away
+  (void)keep;
+  return one / two;
+}
+
+/// The round trip of a cache line between two threads [s] (one writes a
+/// flag, the other answers): what every datum written on one CPU and read on
+/// the other costs, e.g. the particles near the planes where two threads'
+/// halves of the box meet
+double cacheLineRoundTrip() {
+  struct alignas(64) Flag {
+    std::atomic<long> v{0};
+  };
+  Flag flag;
+  const long rounds = 100000;
+  std::thread other([&] {
+    for (long k = 0; k < rounds; ++k) {
+      while (flag.v.load(std::memory_order_acquire) != 2 * k + 1) {
+      }
+      flag.v.store(2 * k + 2, std::memory_order_release);
+    }
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long k = 0; k < rounds; ++k) {
+    flag.v.store(2 * k + 1, std::memory_order_release);
+    while (flag.v.load(std::memory_order_acquire) != 2 * k + 2) {
+    }
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  other.join();
+  return s / double(rounds);
 }
 
 }  // namespace
@@ -303,6 +382,8 @@ int main(int argc, char** argv) {
       };
       std::vector<double> ratios;
       std::vector<std::pair<double, double>> pairs;
+      std::vector<double> synced, roundTrips;
+      double grain = 0.0;  // one-thread work between synchronisations of a step [s]
       for (int r = 0; r < benchRepeats; ++r) {
         const BenchResult one = benchmark(c, benchSteps, 1);
         keepFastest(lub1, one);
@@ -311,6 +392,9 @@ int main(int argc, char** argv) {
           keepFastest(lub2, two);
           ratios.push_back(two.particleSteps / one.particleSteps);
           pairs.push_back(sideBySide(c, benchSteps));
+          grain = double(benchN) / one.particleSteps / kSyncsPerStep;
+          synced.push_back(synchronisedScaling(grain));
+          roundTrips.push_back(cacheLineRoundTrip());
         }
         keepFastest(exp1, benchmark(expl, benchSteps, 1));
         keepFastest(dry1, benchmark(dry, benchSteps, 1));
@@ -340,6 +424,13 @@ int main(int argc, char** argv) {
         for (const auto& pr : pairs) bestSlow = std::max(bestSlow, pr.second);
         std::printf("\n  a fixed 2-thread split waits for the slower CPU: at most 2 x %.3e = %.2fx the fastest 1-thread run\n",
                     bestSlow, 2.0 * bestSlow / lub1.particleSteps);
+        // the host's share when the threads synchronise as often as a step does
+        std::printf("  arithmetic alone on 2 threads, a barrier every %.0f us of 1-thread work (%d a step), run by run:",
+                    1e6 * grain, kSyncsPerStep);
+        for (double q : synced) std::printf(" %.2fx", q);
+        std::printf("\n  a cache line from one CPU to the other and back, run by run:");
+        for (double q : roundTrips) std::printf(" %.0f ns", 1e9 * q);
+        std::printf("\n");
       }
       std::snprintf(buf, sizeof buf, "(implicit: %.2fx the strain rate of work)", lub1.strainPerHour / exp1.strainPerHour);
       line("lubricated explicit, 1 thread", exp1, buf);
