@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "../state/Box.hpp"
 #include "../state/NeighbourList.hpp"
@@ -100,12 +101,7 @@ struct Integrator {
     double maxU2 = 0.0;
 #pragma omp parallel reduction(max : maxU2)
     {
-      int t = 0, threads = 1;
-#ifdef _OPENMP
-      t = omp_get_thread_num();
-      threads = omp_get_num_threads();
-#endif
-      const auto [begin, end] = ff.ownedParticles(t, threads, n);
+      const auto [begin, end] = mine(ff, n);
       for (std::size_t i = begin; i < end; ++i) kickOne(p, ff, i);
       if (damp) {
 #pragma omp barrier
@@ -143,6 +139,16 @@ struct Integrator {
     return track ? list.addStep(p, box, i, dt) : 0.0;
   }
 
+  /// The particles of the calling thread of a parallel region (ff.ownedParticles)
+  static std::pair<std::size_t, std::size_t> mine(const ForceField& ff, std::size_t n) {
+    int t = 0, threads = 1;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+    threads = omp_get_num_threads();
+#endif
+    return ff.ownedParticles(t, threads, n);
+  }
+
   /// body(i) for every particle, each on the thread that owns it in ff
   template <class Body>
   static void forOwned(const Particles& p, const ForceField& ff, Body body) {
@@ -156,12 +162,7 @@ struct Integrator {
     const std::size_t n = p.size();
 #pragma omp parallel reduction(max : largest)
     {
-      int t = 0, threads = 1;
-#ifdef _OPENMP
-      t = omp_get_thread_num();
-      threads = omp_get_num_threads();
-#endif
-      const auto [begin, end] = ff.ownedParticles(t, threads, n);
+      const auto [begin, end] = mine(ff, n);
       double m = 0.0;
       for (std::size_t i = begin; i < end; ++i) body(i, m);
       largest = std::max(largest, m);
