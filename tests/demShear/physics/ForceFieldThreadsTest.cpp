@@ -239,4 +239,35 @@ TEST(Integrator, StepEqualsItsPhasesOneAfterTheOther) {
   }
   omp_set_num_threads(omp_get_num_procs());
 }
+
+// What lets the damper sweep run two slabs of a colour at once: every damper
+// of slab s joins spheres in slabs s and s+1 only (periodically; slab of z:
+// floor(z S/Lz)), with an even number S of slabs no thinner than the
+// cutoff, so slabs of the same parity share no sphere.
+TEST(ForceField, DamperSlabsHoldPairsThatReachOnlyTheNextSlab) {
+  DenseShear s;
+  s.ff.compute(s.p, s.box, s.list, s.dt, false);
+  const std::vector<double> packed = s.ff.packDampers();
+  const int slabs = int(packed.at(0));
+  ASSERT_GE(slabs, 2);
+  EXPECT_EQ(slabs % 2, 0);
+  EXPECT_GE(s.box.L.z() / slabs, s.list.cutoff);
+  EXPECT_LT(s.box.L.z() / (slabs + 4), s.list.cutoff);  // as many as fit, in fours
+  auto slabOf = [&](std::size_t i) { return std::min(slabs - 1, int(s.p.z[i] * slabs / s.box.L.z())); };
+  std::size_t k = 2, dampers = 0, across = 0;
+  for (int slab = 0; slab < slabs; ++slab) {
+    const std::size_t count = std::size_t(packed.at(k++));
+    for (std::size_t m = 0; m < count; ++m, k += 8) {
+      const int a = slabOf(std::size_t(packed.at(k))), b = slabOf(std::size_t(packed.at(k + 1)));
+      const int next = (slab + 1) % slabs;
+      ASSERT_TRUE((a == slab || a == next) && (b == slab || b == next))
+          << "damper in slab " << slab << " joins slabs " << a << " and " << b;
+      across += a != b;
+      ++dampers;
+    }
+  }
+  EXPECT_EQ(k, packed.size());
+  EXPECT_GT(dampers, 200u);
+  EXPECT_GT(across, 20u);  // pairs across slab planes are there, and were placed by their lower sphere
+}
 #endif
