@@ -11,7 +11,6 @@ namespace demShear {
 
 PairSums ForceField::compute(const Particles& p, const LeesEdwardsBox& box, NeighbourList& list,
                              double dt, bool withSums) {
-  // runtime flags become template parameters: no branches in the pair loop
   return dispatch(p, box, list, dt, withSums, nullptr, nullptr);
 }
 
@@ -22,6 +21,7 @@ PairSums ForceField::computeKickDamp(Particles& p, const LeesEdwardsBox& box, Ne
 
 PairSums ForceField::dispatch(const Particles& p, const LeesEdwardsBox& box, NeighbourList& list,
                               double dt, bool withSums, Particles* moved, const OwnedBody* kick) {
+  // runtime flags become template parameters: no branches in the pair loop
   if (withLubrication)
     return withSums ? computeImpl<true, true>(p, box, list, dt, moved, kick)
                     : computeImpl<true, false>(p, box, list, dt, moved, kick);
