@@ -66,23 +66,30 @@ class CellGrid {
     cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   }
 
-  /// body(j, rij) for every particle j > i of the candidate cells of particle
-  /// i, rij = r_i - r_j its minimum-image separation (box: the one the grid
-  /// was built for); `cells` is scratch space
-  template <class Body>
-  void forEachLaterCandidate(const Particles& p, const LeesEdwardsBox& box, std::size_t i,
-                             std::vector<std::size_t>& cells, Body body) const {
+  /// body(j, rij) for every particle j of the candidate cells of particle i
+  /// that accept(j) takes, rij = r_i - r_j its minimum-image separation (box:
+  /// the one the grid was built for); `cells` is scratch space
+  template <class Accept, class Body>
+  void forEachCandidate(const Particles& p, const LeesEdwardsBox& box, std::size_t i,
+                        std::vector<std::size_t>& cells, Accept accept, Body body) const {
     const Vec3 ri = p.position(i);
     candidateCells(p.x[i], p.y[i], p.z[i], cells);
     for (std::size_t c : cells)
       for (const std::uint32_t* k = begin(c); k != end(c); ++k) {
         const std::size_t j = *k;
-        if (j <= i) continue;
+        if (j == i || !accept(j)) continue;
         Vec3 rij;
         double dvx;
         box.minimumImage(ri, p.position(j), rij, dvx, offset_);
         body(j, rij);
       }
+  }
+
+  /// forEachCandidate for the particles j > i: each pair once
+  template <class Body>
+  void forEachLaterCandidate(const Particles& p, const LeesEdwardsBox& box, std::size_t i,
+                             std::vector<std::size_t>& cells, Body body) const {
+    forEachCandidate(p, box, i, cells, [i](std::size_t j) { return j > i; }, body);
   }
 
   /// Number of cells; the cells are numbered x fastest, then y, then z

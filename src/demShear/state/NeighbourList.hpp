@@ -1,8 +1,12 @@
 // Verlet half neighbour list built from a cell list, for the Lees-Edwards
-// box. Pairs (i, j > i) are stored row by row (CSR), each row in order of
-// the pairs' margins to their ranges at the build. Each pair carries its
-// tangential contact history, which survives rebuilds (looked up by the
-// particle ids) and is dropped when the pair leaves the list.
+// box. Each pair is stored once, row by row (CSR), each row in order of the
+// pairs' margins to their ranges at the build: in the row of the lower index
+// (j > i), except a pair whose particles lie more than half the box apart in
+// z (the nearest images across the periodic z boundary), which is in the row
+// of the higher index (see holds()). Each pair carries its tangential
+// contact history, which survives rebuilds (looked up by the particle ids,
+// its sign turned when the pair changes rows) and is dropped when the pair
+// leaves the list.
 //
 // Candidates come from a CellGrid (cells of the largest range plus the
 // skin, sheared boundary included).
@@ -35,6 +39,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <tuple>
 #include <vector>
@@ -127,6 +132,18 @@ class NeighbourList {
     return needsRebuild(p.size(), maxU2, box);
   }
 
+  /// Does row i hold the pair (i, j)? The lower index's row, but across the
+  /// periodic z boundary the higher index's: with the particles numbered by
+  /// cell, z slowest, and the force loop's rows split between threads in
+  /// order, two threads' halves of the box meet along the middle plane and
+  /// the z boundary, and each thread then holds the pairs across one of
+  /// them (rather than the lower half all of both: the pairs whose partner
+  /// data must come from the other core)
+  static bool holds(std::size_t i, std::size_t j, double zi, double zj, double Lz) noexcept {
+    const bool across = std::fabs(zi - zj) > 0.5 * Lz;
+    return across ? j < i : j > i;
+  }
+
   /// Build from the current positions. The rows are found in parallel (an
   /// even split of the particles between the threads) and joined in row
   /// order: the list does not depend on the thread count.
@@ -169,7 +186,9 @@ class NeighbourList {
       for (std::size_t i = first; i < last; ++i) {
         row.clear();
         std::size_t interacting = 0;
-        grid.forEachLaterCandidate(p, box, i, cells, [&](std::size_t j, const Vec3& rij) {
+        const double zi = p.z[i], Lz = box.L.z();
+        auto mineToHold = [&](std::size_t j) { return holds(i, j, zi, p.z[j], Lz); };
+        grid.forEachCandidate(p, box, i, cells, mineToHold, [&](std::size_t j, const Vec3& rij) {
           const double range = pairRange(p, i, j);
           const double r2 = rij.squaredNorm();
           if (r2 < (range + skin) * (range + skin)) row.emplace_back(rij.norm() - range, std::uint32_t(j), range);
@@ -187,13 +206,24 @@ class NeighbourList {
           // as the loop would
           double h0 = 0.0, h1 = 0.0, h2 = 0.0;
           if (haveOld && m <= 0.0) {
-            auto b = oldPartner.begin() + oldStart[i], e = oldPartner.begin() + oldStart[i + 1];
-            auto it = std::find(b, e, j);  // rows are short
-            if (it != e) {
-              const std::size_t k = std::size_t(it - oldPartner.begin());
-              h0 = ohx[k];
-              h1 = ohy[k];
-              h2 = ohz[k];
+            // in row i as before, or in row j when a particle crossed the z
+            // boundary since: i and j swap roles, and the spring (the
+            // tangential displacement of i's surface against j's) turns sign
+            auto find = [&](std::size_t row, std::size_t other) -> std::ptrdiff_t {
+              auto b = oldPartner.begin() + oldStart[row], e = oldPartner.begin() + oldStart[row + 1];
+              auto it = std::find(b, e, std::uint32_t(other));  // rows are short
+              return it == e ? -1 : it - oldPartner.begin();
+            };
+            std::ptrdiff_t k = find(i, j);
+            double sign = 1.0;
+            if (k < 0) {
+              k = find(j, i);
+              sign = -1.0;
+            }
+            if (k >= 0) {
+              h0 = sign * ohx[std::size_t(k)];
+              h1 = sign * ohy[std::size_t(k)];
+              h2 = sign * ohz[std::size_t(k)];
             }
           }
           mine.hx.push_back(h0);

@@ -270,4 +270,63 @@ TEST(ForceField, DamperSlabsHoldPairsThatReachOnlyTheNextSlab) {
   EXPECT_GT(dampers, 200u);
   EXPECT_GT(across, 20u);  // pairs across slab planes are there, and were placed by their lower sphere
 }
+
+// A pair across the periodic z boundary is held by the row of its higher
+// index, otherwise by the lower (NeighbourList::holds). Carried 1 d up in z,
+// a touching pair stops spanning the boundary and changes rows at the next
+// build: its tangential spring must come along with its sign turned (i and j
+// swap roles), so the forces are those of the same contact before the move.
+TEST(ForceField, ContactSpringSurvivesARebuildThatMovesThePairToTheOtherRow) {
+  Particles p;
+  p.resize(2);
+  for (std::size_t i = 0; i < 2; ++i) p.setRadius(i, 0.5);
+  LeesEdwardsBox box;
+  box.L = Vec3(6.0, 6.0, 6.0);
+  p.x = {3.0, 3.3};
+  p.y = {3.0, 3.1};
+  p.z = {0.3, 5.45};  // nearest images 0.85 apart in z: overlapping by ~0.09
+  p.vx = {0.05, -0.05};
+  p.wz = {0.02, 0.0};
+  ForceField ff;
+  ff.withLubrication = false;
+  ff.contact.kt = 2.0 / 7.0;
+  ff.contact.friction = 1.0;
+  NeighbourList list;
+  list.cutoff = ff.range(0.5);
+  list.gapFactor = ff.gapFactor();
+  list.skin = 0.3;
+  list.build(p, box);
+  ASSERT_EQ(list.pairs(), 1u);
+  ASSERT_EQ(list.rowStart[1], 0u);  // row 1 holds (1, 0)
+  ASSERT_EQ(list.partner[0], 0u);
+  const double dt = 0.01;
+  for (int k = 0; k < 20; ++k) ff.compute(p, box, list, dt, false);  // the spring stretches
+  ASSERT_GT(std::hypot(list.hx[0], list.hy[0]), 1e-3);
+
+  Particles q = p;
+  q.z = {1.3, 0.45};  // the same pair, 1 d higher: no longer across the boundary
+  NeighbourList moved = list;
+  moved.build(q, box);
+  ASSERT_EQ(moved.pairs(), 1u);
+  ASSERT_EQ(moved.rowStart[1], 1u);  // row 0 holds (0, 1)
+  ForceField before = ff, after = ff;
+  before.compute(p, box, list, dt, false);
+  after.compute(q, box, moved, dt, false);
+  const double scale = std::hypot(before.fx[0], before.fy[0], before.fz[0]);
+  ASSERT_GT(scale, 0.0);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_NEAR(after.fx[i], before.fx[i], 1e-12 * scale) << i;
+    EXPECT_NEAR(after.fy[i], before.fy[i], 1e-12 * scale) << i;
+    EXPECT_NEAR(after.fz[i], before.fz[i], 1e-12 * scale) << i;
+    EXPECT_NEAR(after.tz[i], before.tz[i], 1e-12 * scale) << i;
+  }
+  // and the spring mattered: without it the tangential force is another
+  NeighbourList fresh = moved;
+  fresh.hx.assign(1, 0.0);
+  fresh.hy.assign(1, 0.0);
+  fresh.hz.assign(1, 0.0);
+  ForceField none = ff;
+  none.compute(q, box, fresh, dt, false);
+  EXPECT_GT(std::fabs(none.fx[0] - before.fx[0]), 1e-4);
+}
 #endif

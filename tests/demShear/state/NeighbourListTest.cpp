@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <utility>
 
 #include "../TestSystems.hpp"
 #include "state/Box.hpp"
@@ -32,17 +33,20 @@ std::vector<std::pair<std::size_t, std::size_t>> closePairs(const Particles& p,
   return out;
 }
 
-bool listed(const NeighbourList& list, std::size_t i, std::size_t j) {
-  for (std::uint32_t k = list.rowStart[i]; k < list.rowStart[i + 1]; ++k)
-    if (list.partner[k] == j) return true;
-  return false;
+/// The pair (i, j) in row i or in row j (see NeighbourList::holds), or -1
+long entry(const NeighbourList& list, std::size_t i, std::size_t j) {
+  for (int side = 0; side < 2; ++side, std::swap(i, j))
+    for (std::uint32_t k = list.rowStart[i]; k < list.rowStart[i + 1]; ++k)
+      if (list.partner[k] == j) return long(k);
+  return -1;
 }
+
+bool listed(const NeighbourList& list, std::size_t i, std::size_t j) { return entry(list, i, j) >= 0; }
 
 /// listed, and not among the pairs the force loop skips (margin > moved)
 bool tested(const NeighbourList& list, std::size_t i, std::size_t j) {
-  for (std::uint32_t k = list.rowStart[i]; k < list.rowStart[i + 1]; ++k)
-    if (list.partner[k] == j) return list.margin[k] <= list.moved();
-  return false;
+  const long k = entry(list, i, j);
+  return k >= 0 && list.margin[std::size_t(k)] <= list.moved();
 }
 
 }  // namespace
