@@ -27,6 +27,7 @@
 #include <cmath>
 
 #include "../state/Box.hpp"
+#include "../state/Particles.hpp"  // reducedDiameter
 
 namespace demShear {
 
@@ -49,11 +50,6 @@ struct PairGeometry {
   double h;       ///< surface gap r - ai - aj [d] (negative: overlap)
   double dij;     ///< d_i d_j/(d_i + d_j) [d]
 };
-
-/// d_ij = d_i d_j/(d_i + d_j) from the radii
-inline double reducedDiameter(double ai, double aj) noexcept {
-  return (2.0 * ai) * (2.0 * aj) / (2.0 * ai + 2.0 * aj);
-}
 
 /// The geometry of a pair whose d_ij is known (the force loop keeps it per pair)
 inline PairGeometry pairGeometry(const Vec3& rij, double ai, double aj, double dij) noexcept {

@@ -272,7 +272,7 @@ class NeighbourList {
   /// Interaction range of a pair: a_i + a_j + gapFactor d_ij
   double pairRange(const Particles& p, std::size_t i, std::size_t j) const noexcept {
     const double ai = p.radius[i], aj = p.radius[j];
-    return ai + aj + gapFactor * 2.0 * ai * aj / (ai + aj);
+    return ai + aj + gapFactor * reducedDiameter(ai, aj);
   }
 
  private:

@@ -11,6 +11,12 @@
 
 namespace demShear {
 
+/// d_ij = d_i d_j/(d_i + d_j) from the radii: the length of eqs. 1a-1b and of
+/// the lubrication range (the list's pair ranges and the force loop's)
+inline double reducedDiameter(double ai, double aj) noexcept {
+  return (2.0 * ai) * (2.0 * aj) / (2.0 * ai + 2.0 * aj);
+}
+
 struct Particles {
   std::vector<double> x, y, z;     ///< positions [d]
   std::vector<double> vx, vy, vz;  ///< lab-frame velocities [d/t0]
