@@ -24,6 +24,7 @@ namespace demShear {
 namespace fs = std::filesystem;
 
 Simulation::Simulation(const RunConfig& c) : cfg_(c) {
+  cfg_.applyPreset();
   cfg_.validate();
 #ifdef _OPENMP
   if (cfg_.threads > 0) omp_set_num_threads(int(cfg_.threads));
@@ -33,6 +34,10 @@ Simulation::Simulation(const RunConfig& c) : cfg_(c) {
   ff_.lubrication.hInner = cfg_.hInner;
   ff_.lubrication.hOuter = cfg_.hOuter;
   ff_.implicitNormalLubrication = cfg_.normalLubrication == "implicit";
+  ff_.lubrication.tangential = cfg_.tangentialLubrication == "centres" ? TangentialLubrication::Centres
+                               : cfg_.tangentialLubrication == "none"  ? TangentialLubrication::None
+                                                                       : TangentialLubrication::Surface;
+  ff_.lubrication.torque = cfg_.lubricationTorque;
   ff_.contact.kn = 1.0;
   ff_.contact.kt = cfg_.ktOverKn;
   ff_.contact.friction = cfg_.friction;
@@ -95,6 +100,11 @@ void Simulation::sample() {
   s.fabricLub = fabric(lastSums_.lubFabric, lastSums_.lubricated);
   s.contacts = lastSums_.contacts;
   s.lubricated = lastSums_.lubricated;
+  double wz = 0.0;
+  for (double w : p_.wz) wz += w;
+  s.spinZ = wz / double(p_.size());
+  s.dissipationLubrication = lastSums_.lubricationDissipation / box_.volume();
+  s.dissipationFriction = lastSums_.frictionDissipation / box_.volume();
   for (int b = 0; b < kAngleBins; ++b) {
     s.contactByAngle[b] = lastSums_.contactByAngle[b];
     s.lubByAngle[b] = lastSums_.lubByAngle[b];
@@ -182,18 +192,32 @@ void Simulation::writeSnapshot(const std::string& path) const {
 
 void Simulation::writeResults() const {
   fs::create_directories(cfg_.output);
+  // Shear components of a stress: with non-central forces (the contact
+  // spring, the tangential lubrication) the pair virial is not symmetric
+  // sample by sample, and without the lubrication torque not even on
+  // average. -(1/V) sum r_x F_y is the stress on planes normal to x (what
+  // LAMMPS's pxy reports), -(1/V) sum r_y F_x the one on planes normal to y
+  // (a rheometer's wall, and the one that does the work of the shear);
+  // sigmaXYHat is their mean, the symmetric part.
+  auto rxFy = [](const Mat3& m) { return m(0, 1); };
+  auto ryFx = [](const Mat3& m) { return m(1, 0); };
+  auto sym = [](const Mat3& m) { return 0.5 * (m(0, 1) + m(1, 0)); };
+  const double g = cfg_.gammaDotHat, eta = cfg_.etaHat;
+  auto powerIn = [g, &ryFx](const Sample& s) { return g * ryFx(s.stress.total()); };
   writeAtomically(cfg_.output + "/timeseries.csv", [&](std::ostream& o) {
     o.precision(10);
     o << "strain,sigmaXY,sigmaXY_contact,sigmaXY_fluid,sigmaXY_kinetic,P,P_contact,P_fluid,"
-         "P_kinetic,N1,N2,A12_contact,A12_lubrication,contacts,lubricated\n";
+         "P_kinetic,N1,N2,A12_contact,A12_lubrication,contacts,lubricated,sigmaXY_rxFy,sigmaXY_ryFx,"
+         "spinZ,powerIn,dissipation_lubrication,dissipation_friction\n";
     for (const Sample& s : samples_) {
       const Mat3 t = s.stress.total();
-      o << s.strain << "," << t(0, 1) << "," << s.stress.contact(0, 1) << "," << s.stress.fluid(0, 1)
-        << "," << s.stress.kinetic(0, 1) << "," << StressSample::pressure(t) << ","
+      o << s.strain << "," << sym(t) << "," << sym(s.stress.contact) << "," << sym(s.stress.fluid)
+        << "," << sym(s.stress.kinetic) << "," << StressSample::pressure(t) << ","
         << StressSample::pressure(s.stress.contact) << "," << StressSample::pressure(s.stress.fluid)
         << "," << StressSample::pressure(s.stress.kinetic) << "," << t(0, 0) - t(1, 1) << ","
         << t(1, 1) - t(2, 2) << "," << s.fabricContact(0, 1) << "," << s.fabricLub(0, 1) << ","
-        << s.contacts << "," << s.lubricated << "\n";
+        << s.contacts << "," << s.lubricated << "," << rxFy(t) << "," << ryFx(t) << "," << s.spinZ << ","
+        << powerIn(s) << "," << s.dissipationLubrication << "," << s.dissipationFriction << "\n";
     }
   });
 
@@ -209,18 +233,35 @@ void Simulation::writeResults() const {
   auto me = [](const MeanError& m) {
     return nlohmann::json{{"mean", m.mean}, {"error", std::isnan(m.error) ? nlohmann::json() : nlohmann::json(m.error)}};
   };
-  const MeanError sT = series([](const Sample& s) { return s.stress.total()(0, 1); });
-  const MeanError sC = series([](const Sample& s) { return s.stress.contact(0, 1); });
-  const MeanError sF = series([](const Sample& s) { return s.stress.fluid(0, 1); });
-  const MeanError sK = series([](const Sample& s) { return s.stress.kinetic(0, 1); });
+  // a shear component by contribution, and its mean total
+  auto shear = [&](auto component, double* totalMean) {
+    const MeanError t = series([&](const Sample& s) { return component(s.stress.total()); });
+    if (totalMean) *totalMean = t.mean;
+    return nlohmann::json{{"total", me(t)},
+                          {"contact", me(series([&](const Sample& s) { return component(s.stress.contact); }))},
+                          {"fluid", me(series([&](const Sample& s) { return component(s.stress.fluid); }))},
+                          {"kinetic", me(series([&](const Sample& s) { return component(s.stress.kinetic); }))}};
+  };
+  double sT = 0.0, sF = 0.0;
+  const nlohmann::json sigmaSym = shear(sym, &sT);
+  sF = sigmaSym["fluid"]["mean"].get<double>();
   const MeanError pT = series([](const Sample& s) { return StressSample::pressure(s.stress.total()); });
   const MeanError pC = series([](const Sample& s) { return StressSample::pressure(s.stress.contact); });
   const MeanError pF = series([](const Sample& s) { return StressSample::pressure(s.stress.fluid); });
   const MeanError pK = series([](const Sample& s) { return StressSample::pressure(s.stress.kinetic); });
   const MeanError aC = series([](const Sample& s) { return s.fabricContact(0, 1); });
   const MeanError aL = series([](const Sample& s) { return s.fabricLub(0, 1); });
+  const double n = double(p_.size());
+  const MeanError z = series([n](const Sample& s) { return 2.0 * double(s.contacts) / n; });
+  const MeanError spin = series([g](const Sample& s) { return s.spinZ / (-0.5 * g); });
+  const MeanError in = series(powerIn);
+  const MeanError dl = series([](const Sample& s) { return s.dissipationLubrication; });
+  const MeanError df = series([](const Sample& s) { return s.dissipationFriction; });
+  // (dissipated - put in)/put in, its error from the series of the difference
+  const MeanError gap = series([&](const Sample& s) {
+    return s.dissipationLubrication + s.dissipationFriction - powerIn(s);
+  });
 
-  const double g = cfg_.gammaDotHat, eta = cfg_.etaHat;
   nlohmann::json j;
   j["phi"] = cfg_.phi;
   j["particles"] = cfg_.particles;
@@ -230,18 +271,34 @@ void Simulation::writeResults() const {
   j["friction"] = cfg_.friction;
   j["seed"] = cfg_.seed;
   j["lubrication"] = ff_.withLubrication;
+  j["tangentialLubrication"] = cfg_.tangentialLubrication;
+  j["lubricationTorque"] = cfg_.lubricationTorque;
+  j["preset"] = cfg_.preset;
   j["lengthUnit"] = "small-particle diameter d";
   j["strain"] = box_.strain;
   j["timeStep"] = integ_.dt;
   j["steps"] = step_;
   j["neighbourListBuilds"] = list_.builds;
   j["steadySamples"] = steady.size();
-  j["sigmaXYHat"] = {{"total", me(sT)}, {"contact", me(sC)}, {"fluid", me(sF)}, {"kinetic", me(sK)}};
+  j["sigmaXYHat"] = sigmaSym;
+  j["sigmaXYHat_rxFy"] = shear(rxFy, nullptr);
+  j["sigmaXYHat_ryFx"] = shear(ryFx, nullptr);
+  j["sigmaXYHat_antisymmetric"] =
+      me(series([&](const Sample& s) { return 0.5 * (rxFy(s.stress.total()) - ryFx(s.stress.total())); }));
   j["PHat"] = {{"total", me(pT)}, {"contact", me(pC)}, {"fluid", me(pF)}, {"kinetic", me(pK)}};
-  j["etaS"] = eta > 0 ? nlohmann::json(sT.mean / (eta * g)) : nlohmann::json();
-  j["mu"] = sT.mean / pT.mean;
+  j["etaS"] = eta > 0 ? nlohmann::json(sT / (eta * g)) : nlohmann::json();
+  j["fluidShareOfSigma"] = sF / sT;
+  j["mu"] = sT / pT.mean;
   j["IV"] = eta * g / pT.mean;
   j["II"] = g / std::sqrt(pT.mean);
+  j["coordinationNumber"] = me(z);
+  j["spinOverFlowRotation"] = me(spin);
+  j["dissipation"] = {{"powerIn", me(in)},
+                      {"lubrication", me(dl)},
+                      {"friction", me(df)},
+                      {"imbalance", {{"mean", gap.mean / in.mean},
+                                     {"error", std::isnan(gap.error) ? nlohmann::json()
+                                                                     : nlohmann::json(gap.error / std::fabs(in.mean))}}}};
   j["fabricA12"] = {{"contact", me(aC)}, {"lubrication", me(aL)}};
   j["correlationLength"] = nullptr;
   if (vbarSamples_ > 0) {
@@ -283,7 +340,8 @@ void Simulation::writeResults() const {
 namespace {
 
 // 4: damper slabs by the lower sphere of each pair (two colours)
-const char kMagic[] = "demShear-checkpoint-4";
+// 5: samples and pair sums carry the dissipation and the mean spin
+const char kMagic[] = "demShear-checkpoint-5";
 
 template <class T>
 void put(std::ostream& o, const T& v) {

@@ -20,6 +20,9 @@ struct Sample {
   StressSample stress;
   Mat3 fabricContact, fabricLub;
   long contacts, lubricated;
+  double spinZ;                  ///< mean angular velocity about z (the vorticity axis)
+  double dissipationLubrication; ///< power the lubrication takes, per volume (PairSums)
+  double dissipationFriction;    ///< power the sliding contacts take, per volume
   double contactByAngle[kAngleBins], lubByAngle[kAngleBins], relVelByAngle[kAngleBins];
 };
 

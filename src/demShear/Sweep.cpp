@@ -76,6 +76,7 @@ void SweepConfig::readToml(const std::string& path) {
         c.gammaDotHat = g;
         c.etaHat = e;
         c.source["phi"] = c.source["gammaDotHat"] = c.source["etaHat"] = path + ": [sweep] point";
+        c.applyPreset();
         c.validate();
       }
 }
@@ -180,7 +181,8 @@ std::string runSweep(const SweepConfig& s, bool progress) {
     o.precision(10);
     o << "phi,gammaDotHat,etaHat,St,seeds,sigmaXY,sigmaXY_err,sigmaXY_contact,sigmaXY_fluid,"
          "sigmaXY_kinetic,P,P_err,P_contact,P_fluid,P_kinetic,mu,etaS,fabricA12_contact,"
-         "fabricA12_lubrication,correlationLength\n";
+         "fabricA12_lubrication,correlationLength,sigmaXY_rxFy,sigmaXY_ryFx,coordinationNumber,"
+         "spinOverFlowRotation,dissipationImbalance\n";
     for (const auto& [key, acc] : groups) {
       const auto& [phi, g, eta] = key;
       const double n = double(acc.runs.size());
@@ -215,7 +217,11 @@ std::string runSweep(const SweepConfig& s, bool progress) {
         << "," << mean(f("PHat", "contact")) << "," << mean(f("PHat", "fluid")) << ","
         << mean(f("PHat", "kinetic")) << "," << sT / pT << "," << (eta > 0 ? sT / (eta * g) : std::nan(""))
         << "," << mean(f("fabricA12", "contact")) << "," << mean(f("fabricA12", "lubrication")) << ","
-        << mean([&](const nlohmann::json& j) { return val(j["correlationLength"]); }) << "\n";
+        << mean([&](const nlohmann::json& j) { return val(j["correlationLength"]); }) << ","
+        << mean(f("sigmaXYHat_rxFy", "total")) << "," << mean(f("sigmaXYHat_ryFx", "total")) << ","
+        << mean([&](const nlohmann::json& j) { return val(j["coordinationNumber"]["mean"]); }) << ","
+        << mean([&](const nlohmann::json& j) { return val(j["spinOverFlowRotation"]["mean"]); }) << ","
+        << mean(f("dissipation", "imbalance")) << "\n";
     }
   });
   return table;

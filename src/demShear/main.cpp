@@ -170,6 +170,14 @@ int main(int argc, char** argv) {
   CLI::Option* oNL = run->add_option("--normal-lubrication", cfg.normalLubrication,
                                      "eq. 1a as pairwise exact \"implicit\" dampers (default; allows a 10x larger dt) or \"explicit\" forces")
                          ->check(CLI::IsMember({"implicit", "explicit"}));
+  CLI::Option* oTL = run->add_option("--tangential-lubrication", cfg.tangentialLubrication,
+                                     "eq. 1b on the surfaces' \"surface\" sliding velocity (default), the \"centres\"' relative velocity, or \"none\"")
+                         ->check(CLI::IsMember({"surface", "centres", "none"}));
+  CLI::Option* oLT = run->add_option("--lubrication-torque", cfg.lubricationTorque,
+                                     "true: the tangential lubrication force turns both spheres (-a n x F_t, default); false: it moves the centres only");
+  std::string presetHelp = "a named model that sets the options above:";
+  for (const Preset& m : presets()) presetHelp += std::string(" \"") + m.name + "\": " + m.description + ".";
+  CLI::Option* oPre = run->add_option("--preset", cfg.preset, presetHelp);
   run->add_flag("--no-lubrication", noLub, "dry granular run (no lubrication forces)");
   run->add_option("--restart", restartFile, "continue from DIR/checkpoint.bin of an interrupted run");
   run->add_flag("--quiet", quiet, "no progress line");
@@ -238,6 +246,11 @@ int main(int argc, char** argv) {
       take(oTr, merged.transientStrain, cfg.transientStrain, "transientStrain", "--transient-strain");
       take(oO, merged.output, cfg.output, "output", "--output");
       take(oNL, merged.normalLubrication, cfg.normalLubrication, "normalLubrication", "--normal-lubrication");
+      take(oTL, merged.tangentialLubrication, cfg.tangentialLubrication, "tangentialLubrication",
+           "--tangential-lubrication");
+      take(oLT, merged.lubricationTorque, cfg.lubricationTorque, "lubricationTorque", "--lubrication-torque");
+      take(oPre, merged.preset, cfg.preset, "preset", "--preset");
+      merged.applyPreset();
       if (noLub) merged.lubrication = false;
 
       if (!seedList.empty()) {

@@ -1,6 +1,7 @@
 #include "Config.hpp"
 
 #include <sstream>
+#include <stdexcept>
 #include <toml++/toml.h>
 
 namespace demShear {
@@ -46,6 +47,9 @@ void RunConfig::readToml(const std::string& path, const std::vector<std::string>
       {"lubrication", "hInner", 'd', &hInner},
       {"lubrication", "hOuter", 'd', &hOuter},
       {"lubrication", "normal", 's', &normalLubrication, "normalLubrication"},
+      {"lubrication", "tangential", 's', &tangentialLubrication, "tangentialLubrication"},
+      {"lubrication", "torque", 'b', &lubricationTorque, "lubricationTorque"},
+      {"model", "preset", 's', &preset},
       {"run", "strain", 'd', &strain},
       {"run", "transientStrain", 'd', &transientStrain},
       {"run", "dtSafety", 'd', &dtSafety},
@@ -66,7 +70,7 @@ void RunConfig::readToml(const std::string& path, const std::vector<std::string>
     for (const Key& k : keys) knownTable = knownTable || table == k.table;
     if (!sub || !knownTable)
       throw ConfigError(where(tnode, path, table) +
-                        ": unknown table (allowed: [system], [flow], [contact], [lubrication], [run])");
+                        ": unknown table (allowed: [system], [flow], [contact], [lubrication], [model], [run])");
     for (const auto& [kname, node] : *sub) {
       const std::string key(kname.str());
       const Key* found = nullptr;
@@ -137,6 +141,18 @@ void RunConfig::validate() const {
   if (normalLubrication != "implicit" && normalLubrication != "explicit")
     throw ConfigError(src("normalLubrication", "--normal-lubrication") +
                       " must be \"implicit\" or \"explicit\", got \"" + normalLubrication + "\"");
+  if (tangentialLubrication != "surface" && tangentialLubrication != "centres" && tangentialLubrication != "none")
+    throw ConfigError(src("tangentialLubrication", "--tangential-lubrication") +
+                      " must be \"surface\", \"centres\" or \"none\", got \"" + tangentialLubrication + "\"");
+  if (!preset.empty()) {
+    bool known = false;
+    std::string names;
+    for (const Preset& m : presets()) {
+      known = known || preset == m.name;
+      names += std::string(names.empty() ? "" : ", ") + "\"" + m.name + "\"";
+    }
+    if (!known) throw ConfigError(src("preset", "--preset") + " must be one of " + names + ", got \"" + preset + "\"");
+  }
   check(dtSafety > 0.0 && dtSafety <= 1.0, "dtSafety", "dtSafety", "must lie in (0, 1]", dtSafety);
   check(sampleStrain > 0.0, "sampleStrain", "sampleStrain", "must be > 0", sampleStrain);
   check(checkpointStrain >= 0.0, "checkpointStrain", "checkpointStrain", "must be >= 0", checkpointStrain);
@@ -150,9 +166,47 @@ std::string RunConfig::fingerprint() const {
   s << "phi=" << phi << " particles=" << particles << " sizeRatio=" << sizeRatio << " seed=" << seed
     << " gammaDotHat=" << gammaDotHat << " etaHat=" << etaHat << " friction=" << friction
     << " ktOverKn=" << ktOverKn << " lubrication=" << lubrication << " hInner=" << hInner
-    << " hOuter=" << hOuter << " normalLubrication=" << normalLubrication << " dtSafety=" << dtSafety << " sampleStrain=" << sampleStrain
+    << " hOuter=" << hOuter << " normalLubrication=" << normalLubrication
+    << " tangentialLubrication=" << tangentialLubrication << " lubricationTorque=" << lubricationTorque
+    << " preset=" << preset << " dtSafety=" << dtSafety << " sampleStrain=" << sampleStrain
     << " checkpointStrain=" << checkpointStrain;
   return s.str();
+}
+
+const std::vector<Preset>& presets() {
+  // The paper's model as we read it: what tutorials/demShear/measured/reproduction
+  // found to reproduce its viscous regime and Table I (README, "beside the paper")
+  static const std::vector<Preset> all = {
+      {"NessSun2015",
+       "the paper's model as we read it: eq. 1b on the surfaces' sliding velocity, its force without a torque",
+       {{"tangentialLubrication", "surface"}, {"lubricationTorque", "false"}}},
+  };
+  return all;
+}
+
+void RunConfig::applyPreset() {
+  if (preset.empty()) return;
+  const Preset* m = nullptr;
+  for (const Preset& q : presets())
+    if (preset == q.name) m = &q;
+  if (!m) return;  // validate() names the allowed ones
+  const std::string by = source.count("preset") ? source.at("preset") : "--preset";
+  for (const auto& [key, value] : m->settings) {
+    const std::string k(key), v(value);
+    std::string* text = nullptr;
+    bool* flag = nullptr;
+    if (k == "tangentialLubrication") text = &tangentialLubrication;
+    else if (k == "lubricationTorque") flag = &lubricationTorque;
+    else throw std::logic_error("preset " + preset + " sets an unknown key " + k);
+    const std::string now = text ? *text : (*flag ? "true" : "false");
+    auto it = source.find(k);
+    if (it != source.end() && now != v)
+      throw ConfigError(it->second + " = " + now + " contradicts " + by + " \"" + preset + "\", which sets " + k +
+                        " = " + v + ": remove one of the two");
+    if (text) *text = v;
+    else *flag = v == "true";
+    if (it == source.end()) source[k] = by + " \"" + preset + "\"";
+  }
 }
 
 }  // namespace demShear

@@ -7,6 +7,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace demShear {
@@ -28,6 +29,10 @@ struct RunConfig {
   double hInner = 0.001;           ///< inner cut-off / d_ij [-]
   double hOuter = 0.05;            ///< outer cut-off / d_ij [-]
   std::string normalLubrication = "implicit";  ///< eq. 1a as "implicit" pair dampers or "explicit" forces
+  std::string tangentialLubrication = "surface";  ///< eq. 1b on the "surface" sliding velocity, the "centres'" or "none"
+  bool lubricationTorque = true;   ///< the tangential lubrication's torque on both spheres
+  // [model]
+  std::string preset;              ///< a named set of the settings above ("" : none; see presets())
   // [run]
   double strain = 5.0;             ///< total strain [-]
   double transientStrain = 1.0;    ///< strain discarded before averaging [-]
@@ -44,11 +49,22 @@ struct RunConfig {
   /// Read a TOML file; unknown tables or keys are errors, except the
   /// tables named in `otherTables` (read by someone else, e.g. [sweep]).
   void readToml(const std::string& path, const std::vector<std::string>& otherTables = {});
+  /// Set what `preset` names (after the file and the flags are read); a key
+  /// set explicitly to another value than the preset's is refused.
+  void applyPreset();
   /// Check every value; throws ConfigError naming the source.
   void validate() const;
   /// Stable text of the settings that define the physics, for restarts
   std::string fingerprint() const;
 };
+
+/// A named model: the settings it fixes (key as in RunConfig::source, value as text)
+struct Preset {
+  const char* name;
+  const char* description;
+  std::vector<std::pair<const char*, const char*>> settings;
+};
+const std::vector<Preset>& presets();
 
 struct ConfigError : std::runtime_error {
   using std::runtime_error::runtime_error;

@@ -45,6 +45,7 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
 #endif
   if (int(buffers_.size()) != nThreads) buffers_.assign(nThreads, {});
   const bool implicitNormal = Lub && implicitNormalLubrication;
+  const bool tangentialLub = lubrication.tangential != TangentialLubrication::None;
   if (implicitNormal) {
     // an even number of slabs no thinner than the largest range, a multiple
     // of 4 where the box allows it (then two threads share each colour evenly,
@@ -152,7 +153,8 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
         const PairGeometry g = pairGeometry(rij, p.radius[i], p.radius[j], pc[k].dij);
         Vec3 dv = vi - p.velocity(j);
         dv.x() -= dvx;  // velocity of j's nearest image
-        const Vec3 vt = tangentialSurfaceVelocity(g, dv, wi, p.spin(j));
+        const Vec3 wj = p.spin(j);
+        const Vec3 vt = tangentialSurfaceVelocity(g, dv, wi, wj);
 
         Vec3 F = Vec3::Zero(), Ti = Vec3::Zero(), Tj = Vec3::Zero();
         if (g.h < 0.0) {
@@ -166,6 +168,7 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
           Ti += c.torqueI(g);
           Tj += c.torqueJ(g);
           if (Sums) {
+            if (dt > 0.0) s.frictionDissipation += c.slipped / dt;
             s.contactVirial += rij * fc.transpose();
             s.contactFabric += g.n * g.n.transpose();
             ++s.contacts;
@@ -181,7 +184,10 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
             // the normal part is dampNormalLubrication's; eqs. 1a-1b with the
             // pair's factors (the coefficient functions of PairForces.hpp)
             const double inverseGap = 1.0 / lubricationGap(lubrication, g.h, g.dij);
-            l.tangential = -(pc[k].lub.tangential * std::log(g.dij * inverseGap)) * vt;
+            if (tangentialLub)
+              l.tangential = -(pc[k].lub.tangential * std::log(g.dij * inverseGap)) *
+                             lubricatedTangentialVelocity(lubrication.tangential, g, dv, vt);
+            l.torque = lubrication.torque;
             // the slab of the lower sphere: the upper one is in the same or the next slab
             const double zLower = rij.z() > 0.0 ? p.z[j] : ri.z();
             const int slab = std::min(slabs_ - 1, int(zLower * slabsPerLength));
@@ -198,10 +204,12 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
             l = demShear::lubrication(lubrication, g, dv, vt);
           }
           const Vec3 fl = l.force();
+          const Vec3 tli = l.torqueI(g), tlj = l.torqueJ(g);
           F += fl;
-          Ti += l.torqueI(g);
-          Tj += l.torqueJ(g);
+          Ti += tli;
+          Tj += tlj;
           if (Sums) {
+            s.lubricationDissipation -= fl.dot(dv) + tli.dot(wi) + tlj.dot(wj);
             s.fluidVirial += rij * fl.transpose();
             if (!implicitNormal) s.lubByAngle[angleBin(g.n.x(), g.n.y())] += fl.norm();
             if (g.h > 0.0) {
@@ -274,7 +282,8 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
 void ForceField::updatePairConstants(const Particles& p, const NeighbourList& list) {
   const bool sameParams = constantsParams_.etaF == lubrication.etaF &&
                           constantsParams_.hInner == lubrication.hInner &&
-                          constantsParams_.hOuter == lubrication.hOuter;
+                          constantsParams_.hOuter == lubrication.hOuter &&
+                          constantsParams_.tangential == lubrication.tangential;
   if (constantsOf_ == list.generation && sameParams && pairConstants_.size() == list.pairs()) return;
   pairConstants_.resize(list.pairs());
   const long rows = long(list.rowStart.size()) - 1;
@@ -355,6 +364,8 @@ void ForceField::sweepDampers(Particles& p, std::vector<PairSums>* part) {
           p.vz[d.j] -= Jn.z() * imj;
           if (s) {
             const DamperSample& e = slabDampers.samples[m];
+            // the kinetic energy the impulse took, per unit time
+            s->lubricationDissipation -= J * (vn + 0.5 * J * (imi + imj)) / h;
             const Vec3 F = Jn / h;  // the half step's mean normal lubrication force on i
             s->fluidVirial += (e.r * d.n) * F.transpose();
             s->lubByAngle[angleBin(d.n.x(), d.n.y())] += (F + e.tangential).norm();

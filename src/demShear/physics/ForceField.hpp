@@ -64,6 +64,14 @@ struct PairSums {
   Mat3 lubFabric = Mat3::Zero();      ///< sum of n n over pairs with 0 < h <= hOuter d_ij
   long contacts = 0;
   long lubricated = 0;
+  /// Power the lubrication takes from the particles, -(F.(v_i - v_j) + T_i.w_i
+  /// + T_j.w_j) summed over pairs (the implicit dampers' by the energy their
+  /// impulses take over the half step), and the power the Coulomb cut takes
+  /// from the tangential springs at sliding contacts: in steady shear they add
+  /// up to the power the shear puts in, V gammaDot sigma_yx (the springs store
+  /// nothing on average)
+  double lubricationDissipation = 0.0;
+  double frictionDissipation = 0.0;
   // Fig. 4: force magnitudes by direction of n in the xy plane, and the
   // peculiar relative velocity of interacting pairs by its own direction
   double contactByAngle[kAngleBins] = {};
@@ -82,6 +90,8 @@ struct PairSums {
     lubFabric += o.lubFabric;
     contacts += o.contacts;
     lubricated += o.lubricated;
+    lubricationDissipation += o.lubricationDissipation;
+    frictionDissipation += o.frictionDissipation;
     return *this;
   }
 };

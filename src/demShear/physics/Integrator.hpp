@@ -11,9 +11,12 @@
 // scale (a collision lasts pi of it). t_lub is the relaxation time of the
 // stiffest explicit lubrication damper:
 //   explicit normal lubrication: m_eff/c_max, c_max = 3 pi etaF d_ij/(2 hInner);
-//   implicit normal lubrication: (2/7) m_eff/c_t,max, the tangential
-//     resistance of eq. 1b at hInner acting on the sliding velocity, whose
-//     inertia (translation and rotation of two solid spheres) is (2/7) m_eff.
+//   implicit normal lubrication: m_t/c_t,max, the tangential resistance of
+//     eq. 1b at hInner over the inertia m_t of the velocity it resists: the
+//     surfaces' sliding velocity with the force's torque, moved by
+//     translation and rotation of two solid spheres, m_t = (2/7) m_eff;
+//     without the torque (or on the centres' velocity) the force moves the
+//     centres only, m_t = m_eff; no limit without tangential lubrication.
 // The default safety 0.1 resolves a collision with ~30 steps and keeps each
 // explicit damper at c dt/m <= 0.1, well inside the explicit limit of 2.
 #pragma once
@@ -43,7 +46,9 @@ inline double stableTimeStep(const Particles& p, const ForceField& ff, double sa
   if (ff.withLubrication && ff.lubrication.etaF > 0.0) {
     const PairGeometry g = pairGeometry(Vec3(d, 0.0, 0.0), aMin, aMin);  // touching: h -> hInner d_ij
     if (ff.implicitNormalLubrication) {
-      t = std::min(t, (2.0 / 7.0) * mEff / tangentialLubricationCoefficient(ff.lubrication, g));
+      const double ct = tangentialLubricationCoefficient(ff.lubrication, g);
+      const bool turns = ff.lubrication.torque && ff.lubrication.tangential == TangentialLubrication::Surface;
+      if (ct > 0.0) t = std::min(t, (turns ? 2.0 / 7.0 : 1.0) * mEff / ct);
     } else {
       t = std::min(t, mEff / normalLubricationCoefficient(ff.lubrication, g));
     }
