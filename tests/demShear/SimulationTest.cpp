@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "Simulation.hpp"
 
 #ifdef _OPENMP
@@ -138,3 +140,96 @@ TEST(Simulation, ThreadCountChangesOnlyRoundOff) {
 }
 #endif
 
+
+// ------------------------------------------------ stress and dissipation
+namespace {
+
+struct Reading {
+  const char* tangential;
+  bool torque;
+};
+constexpr Reading kReadings[] = {{"surface", true}, {"centres", false}, {"surface", false}, {"none", true}};
+
+/// summary.json of a short viscous run (phi 0.5, St 0.47) of one reading
+nlohmann::json viscousRun(const Reading& r, const std::string& name) {
+  RunConfig c;
+  c.particles = 300;
+  c.phi = 0.5;
+  c.gammaDotHat = 1e-3;
+  c.etaHat = 2.15e-3;
+  c.strain = 1.6;
+  c.transientStrain = 0.4;
+  c.checkpointStrain = 0.0;
+  c.threads = 1;
+  c.tangentialLubrication = r.tangential;
+  c.lubricationTorque = r.torque;
+  c.output = (std::filesystem::temp_directory_path() / name).string();
+  Simulation s(c);
+  s.initialise();
+  s.run(false);
+  std::ifstream in(c.output + "/summary.json");
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+// In steady shear the power the shear puts in, V gammaDot sigma_yx with
+// sigma_yx = -(1/V) sum r_y F_x (and the kinetic part), is what the
+// lubrication dampers and the sliding contacts take out: the springs store
+// nothing on average. A stress of the wrong component (r_x F_y, which
+// differs by 40% on the centres' reading), sign or factor breaks it.
+// Measured imbalances at this time step: +1-3% (O(dt): 0.2-0.9% at dt/4).
+TEST(Simulation, EveryReadingDissipatesWhatTheShearPutsIn) {
+  for (const Reading& r : kReadings) {
+    SCOPED_TRACE(std::string(r.tangential) + (r.torque ? " + torque" : ", no torque"));
+    const nlohmann::json j = viscousRun(r, "demShearDissipation");
+    const auto& d = j["dissipation"];
+    const double in = d["powerIn"]["mean"], lub = d["lubrication"]["mean"], fr = d["friction"]["mean"];
+    const double imbalance = d["imbalance"]["mean"], error = d["imbalance"]["error"];
+    EXPECT_GT(in, 0.0);
+    EXPECT_GT(lub, 0.0);
+    EXPECT_GE(fr, 0.0);
+    EXPECT_NEAR((lub + fr - in) / in, imbalance, 1e-12);
+    EXPECT_LT(std::fabs(imbalance), 0.06 + 3.0 * error) << "error " << error;
+    // the input is the r_y F_x component's
+    EXPECT_NEAR(in, 1e-3 * j["sigmaXYHat_ryFx"]["total"]["mean"].get<double>(), 1e-12 * in);
+  }
+}
+
+// sigmaXYHat is the symmetric part of the two components; with the
+// tangential lubrication's torque the antisymmetric part averages to zero
+// (the spins are steady: no mean torque, and the gap's couple h n x F_t is
+// small), without it the fluid takes up the couple r x F_t and, on the
+// centres' velocity, the two components differ by far more than their errors.
+TEST(Simulation, ShearStressIsTheSymmetricPartAndAntisymmetricOnlyWithoutTorque) {
+  for (const Reading& r : {kReadings[0], kReadings[1]}) {
+    SCOPED_TRACE(std::string(r.tangential) + (r.torque ? " + torque" : ", no torque"));
+    const nlohmann::json j = viscousRun(r, "demShearAntisymmetric");
+    const double xy = j["sigmaXYHat_rxFy"]["total"]["mean"], yx = j["sigmaXYHat_ryFx"]["total"]["mean"];
+    const double sym = j["sigmaXYHat"]["total"]["mean"];
+    const double anti = j["sigmaXYHat_antisymmetric"]["mean"], error = j["sigmaXYHat_antisymmetric"]["error"];
+    EXPECT_NEAR(sym, 0.5 * (xy + yx), 1e-12 * std::fabs(sym));
+    EXPECT_NEAR(anti, 0.5 * (xy - yx), 1e-12 * std::fabs(sym));
+    if (r.torque) {
+      EXPECT_LT(std::fabs(anti), 3.0 * error + 0.01 * sym) << "error " << error;
+    } else {
+      EXPECT_GT(std::fabs(anti), 10.0 * error);
+      EXPECT_GT(std::fabs(anti), 0.1 * sym);
+    }
+  }
+}
+
+// The normal lubrication's pressure vanishes on average whatever carries the
+// tangential force: r.F_n = -c(r) r dr/dt is the time derivative of a bounded
+// function of r. Its samples scatter widely (approaching pairs push,
+// separating ones pull), so the test is against the block error.
+TEST(Simulation, FluidPressureAveragesToZero) {
+  for (const Reading& r : {kReadings[0], kReadings[3]}) {
+    SCOPED_TRACE(std::string(r.tangential) + (r.torque ? " + torque" : ", no torque"));
+    const nlohmann::json j = viscousRun(r, "demShearFluidPressure");
+    const double pf = j["PHat"]["fluid"]["mean"], error = j["PHat"]["fluid"]["error"];
+    const double p = j["PHat"]["total"]["mean"];
+    EXPECT_LT(std::fabs(pf), 3.0 * error) << "P fluid " << pf << " +- " << error << " of P " << p;
+    EXPECT_LT(error, 0.5 * p);
+  }
+}

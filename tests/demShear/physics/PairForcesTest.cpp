@@ -144,6 +144,70 @@ TEST(Lubrication, TangentialForceIsEquation1bByHand) {
   EXPECT_NEAR(fn.normal.x(), 1.5 * M_PI * 0.3 * dij * dij / h * 0.2, 1e-12);
 }
 
+// The readings of eq. 1b by hand, for a pair of unequal spheres at gap h
+// whose centres move apart tangentially and that spin: "surface" resists the
+// sliding of the surfaces, "centres" the centres' relative velocity, "none"
+// nothing; the torque -a n x F_t only with `torque`.
+TEST(Lubrication, TangentialReadingsOfEquation1bByHand) {
+  const double ai = 0.5, aj = 0.7, h = 0.01;
+  const PairGeometry g = pairGeometry(Vec3(ai + aj + h, 0, 0), ai, aj);  // n = +x
+  const Vec3 dv(0.05, 0.2, 0.0), wi(0, 0, 0.3), wj(0, 0, -0.1);
+  // surfaces' sliding velocity: dv - (ai wi + aj wj) x n, tangential part
+  const double vsy = 0.2 - (ai * 0.3 + aj * -0.1);  // (w x x)_y = w_z
+  const Vec3 vs = tangentialSurfaceVelocity(g, dv, wi, wj);
+  EXPECT_NEAR(vs.y(), vsy, 1e-15);
+  EXPECT_NEAR(vs.x(), 0.0, 1e-15);
+  const double di = 1.0, dj = 1.4, dij = di * dj / (di + dj);
+  const double ct = 4.0 * M_PI * 0.3 * dij / 5.0 *
+                    (1.0 + dij / (di + dj) + std::pow((di - dj) / (di + dj), 2)) * std::log(dij / h);
+  struct Case {
+    TangentialLubrication t;
+    bool torque;
+    double fy;  // expected tangential force on i
+  };
+  for (const Case& c : {Case{TangentialLubrication::Surface, true, -ct * vsy},
+                        Case{TangentialLubrication::Surface, false, -ct * vsy},
+                        Case{TangentialLubrication::Centres, false, -ct * 0.2},
+                        Case{TangentialLubrication::Centres, true, -ct * 0.2},
+                        Case{TangentialLubrication::None, true, 0.0}}) {
+    LubricationParams lp;
+    lp.etaF = 0.3;
+    lp.tangential = c.t;
+    lp.torque = c.torque;
+    const PairForce f = lubrication(lp, g, dv, vs);
+    EXPECT_NEAR(f.tangential.y(), c.fy, 1e-13);
+    EXPECT_NEAR(f.tangential.x(), 0.0, 1e-15);
+    EXPECT_NEAR(f.tangential.z(), 0.0, 1e-15);
+    // the normal part (eq. 1a) is the same in every reading
+    EXPECT_NEAR(f.normal.x(), -1.5 * M_PI * 0.3 * dij * dij / h * 0.05, 1e-13);
+    // torque on i: -ai n x F_t = -ai F_y z for n = x; none without `torque`
+    EXPECT_NEAR(f.torqueI(g).z(), c.torque ? -ai * c.fy : 0.0, 1e-13);
+    EXPECT_NEAR(f.torqueJ(g).z(), c.torque ? -aj * c.fy : 0.0, 1e-13);
+  }
+}
+
+// What a pair in rigid rotation Omega about z feels (dv = Omega x r, both
+// spins Omega): on the surfaces' velocity only the gap's share h Omega, on
+// the centres' the whole r Omega; spheres rolling on each other without
+// sliding feel nothing on the surfaces' velocity.
+TEST(Lubrication, RigidRotationAndRollingByReading) {
+  const double a = 0.5, h = 0.004, omega = 0.7;
+  const PairGeometry g = pairGeometry(Vec3(2 * a + h, 0, 0), a, a);
+  const Vec3 w(0, 0, omega);
+  const Vec3 dv = w.cross(Vec3(2 * a + h, 0, 0));  // (0, Omega r, 0)
+  LubricationParams lp;
+  lp.etaF = 0.1;
+  const double ct = tangentialLubricationCoefficient(lp, g);
+  const Vec3 vs = tangentialSurfaceVelocity(g, dv, w, w);
+  EXPECT_NEAR(lubrication(lp, g, dv, vs).tangential.y(), -ct * h * omega, 1e-14);
+  lp.tangential = TangentialLubrication::Centres;
+  EXPECT_NEAR(lubrication(lp, g, dv, vs).tangential.y(), -ct * (2 * a + h) * omega, 1e-14);
+  // rolling: the centres at rest, the spheres spinning opposite ways
+  const Vec3 rollI(0, 0, 0.2), rollJ(0, 0, -0.2);
+  const Vec3 vr = tangentialSurfaceVelocity(g, Vec3::Zero(), rollI, rollJ);
+  EXPECT_NEAR(vr.norm(), 0.0, 1e-15);
+}
+
 TEST(Lubrication, InnerCutOffCapsTheForceIncludingOverlaps) {
   LubricationParams lp;
   lp.etaF = 1.0;
