@@ -3,7 +3,7 @@ add_executable(demShearTests
   state/BoxTest.cpp state/NeighbourListTest.cpp
   physics/PairForcesTest.cpp physics/ForceFieldThreadsTest.cpp
   analysis/StressTest.cpp analysis/CorrelationTest.cpp analysis/FitTest.cpp
-  io/CoefficientsFileTest.cpp
+  io/CoefficientsFileTest.cpp io/ConfigTest.cpp
   SimulationTest.cpp SweepTest.cpp)
 target_include_directories(demShearTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(demShearTests PRIVATE demShearCore GTest::gtest_main)
@@ -24,6 +24,8 @@ bad_run(unknownKey "bad.toml:4: run.strian: unknown key" --config ${CMAKE_CURREN
 bad_run(badValueInFile "negative.toml:2: contact.friction must be >= 0, got -1" --config ${CMAKE_CURRENT_SOURCE_DIR}/inputs/negative.toml)
 bad_run(badNormalLubricationFlag "--normal-lubrication: .*not in \\{implicit,explicit\\}" --normal-lubrication bogus)
 bad_run(badNormalLubricationInFile "badNormal.toml:2: lubrication.normal must be \"implicit\" or \"explicit\", got \"semi-implicit\"" --config ${CMAKE_CURRENT_SOURCE_DIR}/inputs/badNormal.toml)
+bad_run(badTangentialLubricationFlag "--tangential-lubrication: .*not in \\{surface,centres,none\\}" --tangential-lubrication centre)
+bad_run(unknownPreset "--preset must be one of \"NessSun2015\", got \"Ness\"" --preset Ness)
 bad_run(notACheckpoint "--restart .*: not a demShear checkpoint" --restart ${CMAKE_CURRENT_SOURCE_DIR}/inputs/bad.toml)
 
 # Sweeps across MPI ranks: the same table as without MPI
