@@ -306,3 +306,32 @@ TEST(ForceField, ForcesAreEqualAndOppositeAndTorquesConsistent) {
   const Vec3 Ft = Fi - Fi.dot(n) * n;
   EXPECT_NEAR((L - (-0.02) * n.cross(Ft)).norm(), 0.0, 1e-14);
 }
+
+// The time step resolves the stiffest explicit damper: eq. 1b at hInner on
+// the velocity it resists, over that velocity's inertia, (2/7) m_eff for the
+// sliding of two solid spheres that the force also turns, m_eff for a force
+// on the centres only; without tangential lubrication the contact time.
+TEST(Integrator, TimeStepFollowsTheInertiaTheTangentialLubricationMoves) {
+  Particles p;
+  p.resize(2);
+  p.setRadius(0, 0.5);
+  p.setRadius(1, 0.7);
+  const double mEff = 0.5 * M_PI / 6.0, eta = 0.1, safety = 0.1;
+  // eq. 1b for two small spheres at hInner = 0.001 d_ij: d_ij = 1/2
+  const double ct = 0.8 * M_PI * eta * 0.5 * 1.25 * std::log(1000.0);
+  struct Case {
+    TangentialLubrication t;
+    bool torque;
+    double dt;
+  };
+  for (const Case& c : {Case{TangentialLubrication::Surface, true, safety * (2.0 / 7.0) * mEff / ct},
+                        Case{TangentialLubrication::Surface, false, safety * mEff / ct},
+                        Case{TangentialLubrication::Centres, false, safety * mEff / ct},
+                        Case{TangentialLubrication::None, true, safety * std::sqrt(mEff)}}) {
+    ForceField ff;
+    ff.lubrication.etaF = eta;
+    ff.lubrication.tangential = c.t;
+    ff.lubrication.torque = c.torque;
+    EXPECT_NEAR(stableTimeStep(p, ff, safety), c.dt, 1e-12 * c.dt);
+  }
+}
