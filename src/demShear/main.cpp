@@ -23,6 +23,7 @@
 #include "io/CoefficientsFile.hpp"
 
 #include <map>
+#include <set>
 #include <sstream>
 
 #ifdef _OPENMP
@@ -342,9 +343,12 @@ int main(int argc, char** argv) {
         if (it == range.end()) range[{p.phi, p.etaHat}] = {p.gammaDotHat, p.gammaDotHat};
         else it->second = {std::min(it->second.first, p.gammaDotHat), std::max(it->second.second, p.gammaDotHat)};
       }
-      // blocks (one per phi, etaHat) for Fig. 2a/2b/3a-style plots, then a
-      // block of mu(K) (Fig. 8) and one of P against |phi - phiC| at the
-      // lowest rate (Fig. 7)
+      // Blocks separated by blank lines, each opened by a comment naming it
+      // (plots find a block by its comment): "# flow phi=X etaHat=Y", one
+      // per (phi, etaHat) of the table, the flow curve over its rates
+      // (Figs. 2a, 2b, 3a); "# muK", mu(K) alone (Fig. 8); "# phi
+      // gammaDotHat=X etaHat=Y", one per rate of the table, the law across
+      // phiC at that rate (Fig. 7 and eta_s against phi)
       std::printf("phi,gammaDotHat,sigmaXYHat,PHat,etaHat,St,etaS,fluidShare,mu,K,absPhiMinusPhiC\n");
       auto row = [&](double phi, double g, double eta) {
         const auto s = suspension::evaluateNessSun(c, phi, g, eta);
@@ -352,21 +356,25 @@ int main(int argc, char** argv) {
                     s.St, eta > 0 ? s.sigmaHat / (eta * g) : 0.0, s.fluidFraction(), s.mu, s.K,
                     std::fabs(phi - c.phiC));
       };
-      double gMin = 1e300, eta0 = 0.0;
+      std::set<std::pair<double, double>> rates;  // (gammaDotHat, etaHat)
+      for (const FlowPoint& p : data) rates.insert({p.gammaDotHat, p.etaHat});
       for (const auto& [key, r] : range) {
         const double lo = r.first / 3.0, hi = r.second * 3.0;
-        if (r.first < gMin) { gMin = r.first; eta0 = key.second; }
+        std::printf("# flow phi=%g etaHat=%g\n", key.first, key.second);
         for (int k = 0; k <= 60; ++k) row(key.first, lo * std::pow(hi / lo, k / 60.0), key.second);
         std::printf("\n");
       }
+      std::printf("# muK\n");
       for (int k = 0; k <= 60; ++k) {  // mu(K) alone: K from 1e-4 to 10
         const double K = 1e-4 * std::pow(1e5, k / 60.0);
         std::printf(",,,,,,,,%.6g,%.6g,\n", suspension::stressRatio(c.stressRatio, K).mu, K);
       }
-      std::printf("\n");
-      for (int k = 0; k <= 60; ++k) {  // P at the lowest rate, across phiC
-        const double phi = c.phiC - 0.15 + 0.25 * k / 60.0;
-        if (std::fabs(phi - c.phiC) > 1e-4) row(phi, gMin, eta0);
+      for (const auto& [g, eta] : rates) {  // across phiC at each rate
+        std::printf("\n# phi gammaDotHat=%g etaHat=%g\n", g, eta);
+        for (int k = 0; k <= 120; ++k) {
+          const double phi = c.phiC - 0.15 + 0.25 * k / 120.0;
+          if (std::fabs(phi - c.phiC) > 1e-4) row(phi, g, eta);
+        }
       }
       return 0;
     }
