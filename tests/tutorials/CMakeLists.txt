@@ -20,3 +20,7 @@ add_test(NAME solvers.nonNewtonianIcoFoam COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ru
 # The calibration loop in reduced form: sweep (2 points), fit, coefficient
 # file, verify, and the channel case that #includes the file
 add_test(NAME tutorials.demShear.calibration COMMAND ${run} demShear -reduced)
+# The reproduction study in quick form (N = 400, two phi, one rate, the four
+# readings of eq. 1b): runs end to end, and the paper's own control holds
+# (without tangential lubrication a lower viscosity, diverging more weakly)
+add_test(NAME tutorials.demShear.reproductionQuick COMMAND ${run} demShear/reproduction -quick)
