@@ -1,5 +1,5 @@
 # Coarse versions of the tutorials, against their semi-analytic solutions,
-# with tolerances that fit those meshes (see the README's refinement table).
+# with tolerances that fit those meshes (see each tutorial's README and its refinement table).
 set(run ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial)
 add_test(NAME tutorials.channel.viscous COMMAND ${run} channel viscous -cells 40 -tol-u 2e-3 -tol-tau 1e-6)
 add_test(NAME tutorials.channel.inertial COMMAND ${run} channel inertial -cells 40 -tol-u 2e-3 -tol-tau 1e-6)
@@ -10,7 +10,7 @@ add_test(NAME tutorials.channel.parallel COMMAND ${run} channel inertial -cells 
 add_test(NAME tutorials.planarCouette COMMAND ${run} planarCouette -cells 10 -tol-u 1e-10 -tol-tau 1e-5)
 # Taylor-Couette: the wall shear stress from OpenFOAM's wallShearStress on the
 # curved rotating wall converges only at first order in the viscous variant
-# (4% at 40 cells, below 1% from 320 cells, see README), hence 5% here.
+# (4% at 40 cells, below 1% from 320 cells, see tutorials/TaylorCouette/README.md), hence 5% here.
 add_test(NAME tutorials.TaylorCouette.viscous COMMAND ${run} TaylorCouette viscous -cells 40 -tol-u 3e-3 -tol-tau 5e-2)
 add_test(NAME tutorials.TaylorCouette.shearBand COMMAND ${run} TaylorCouette shearBand -cells 80 -tol-u 2e-2 -tol-tau 2e-2)
 # The model in Debian's transient solvers, planar Couette viscous and
