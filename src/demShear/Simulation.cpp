@@ -12,6 +12,7 @@
 
 #include "analysis/BlockAverage.hpp"
 #include "analysis/Correlation.hpp"
+#include "analysis/Microstructure.hpp"
 #include "io/Files.hpp"
 #include "state/Initialise.hpp"
 
@@ -106,8 +107,10 @@ void Simulation::sample() {
   s.dissipationLubrication = lastSums_.lubricationDissipation / box_.volume();
   s.dissipationFriction = lastSums_.frictionDissipation / box_.volume();
   for (int b = 0; b < kAngleBins; ++b) {
-    s.contactByAngle[b] = lastSums_.contactByAngle[b];
-    s.lubByAngle[b] = lastSums_.lubByAngle[b];
+    for (int d = 0; d < kRadialDefinitions; ++d) {
+      s.contactRadial[d][b] = lastSums_.contactRadial[d][b];
+      s.lubRadial[d][b] = lastSums_.lubRadial[d][b];
+    }
     s.relVelByAngle[b] = lastSums_.relVelByAngle[b];
   }
   samples_.push_back(s);
@@ -120,20 +123,27 @@ void Simulation::run(bool progress, long stopAtStep) {
   const auto t0 = clock::now();
   auto last = t0;
   const long step0 = step_;
-  // correlation window: the mean flow moves a particle by 0.5 d on average,
-  // gammaDot t <|y - Ly/2|> = gammaDot t Ly/4 = 0.5
-  const long window = std::min(total, long(std::ceil(2.0 / (box_.gammaDot * box_.L.y() * integ_.dt))));
+  // Correlation windows (eq. 5): in one, the mean flow moves a particle by
+  // correlationDisplacement on average, gammaDot t <|y - Ly/2|> =
+  // gammaDot t Ly/4 (0.5 d in the paper). Back to back over the steady part,
+  // the last ending with the run; at least one (the run's last steps).
+  const long window = std::min(
+      total, long(std::ceil(4.0 * cfg_.correlationDisplacement / (box_.gammaDot * box_.L.y() * integ_.dt))));
+  window_ = window;
+  const long steadySteps =
+      total - long(std::ceil(cfg_.transientStrain / (box_.gammaDot * integ_.dt) - 1e-9));
+  const long firstWindow = total - window * std::max(1L, steadySteps / std::max(1L, window));
   while (step_ < total) {
     step();
     if (step_ % sampleEvery_ == 0) sample();
-    if (step_ > total - window) {
+    if (step_ > firstWindow) {
       vbar_.resize(3 * p_.size(), 0.0);
       for (std::size_t i = 0; i < p_.size(); ++i) {
         vbar_[3 * i] += p_.vx[i] - box_.streaming(p_.y[i]);
         vbar_[3 * i + 1] += p_.vy[i];
         vbar_[3 * i + 2] += p_.vz[i];
       }
-      ++vbarSamples_;
+      if (++vbarSamples_ == window) closeCorrelationWindow();
     }
     if (checkpointEvery_ > 0 && step_ % checkpointEvery_ == 0 && step_ < total) {
       list_.build(p_, box_);  // same list in a restarted run as here
@@ -172,6 +182,23 @@ void Simulation::run(bool progress, long stopAtStep) {
   // a finished run needs no checkpoint
   std::error_code ec;
   fs::remove(cfg_.output + "/checkpoint.bin", ec);
+}
+
+void Simulation::closeCorrelationWindow() {
+  std::vector<double> v = vbar_;
+  for (double& x : v) x /= double(vbarSamples_);
+  const Correlation corr = velocityCorrelation(p_, box_, v);
+  if (corrSum_.size() != corr.c.size()) {
+    corrSum_.assign(corr.c.size(), 0.0);
+    corrPairs_.assign(corr.c.size(), 0);
+  }
+  for (std::size_t b = 0; b < corr.c.size(); ++b) {
+    corrSum_[b] += corr.c[b];
+    corrPairs_[b] += corr.n[b];
+  }
+  windowXi_.push_back(correlationLength(corr.r, corr.c));
+  std::fill(vbar_.begin(), vbar_.end(), 0.0);
+  vbarSamples_ = 0;
 }
 
 // ---------------------------------------------------------------- output
@@ -300,37 +327,88 @@ void Simulation::writeResults() const {
                                      {"error", std::isnan(gap.error) ? nlohmann::json()
                                                                      : nlohmann::json(gap.error / std::fabs(in.mean))}}}};
   j["fabricA12"] = {{"contact", me(aC)}, {"lubrication", me(aL)}};
+  // eq. 5 averaged over the windows, xi fitted to it (with the fit's error),
+  // and the windows' own xi (mean and its standard error)
   j["correlationLength"] = nullptr;
-  if (vbarSamples_ > 0) {
-    std::vector<double> v = vbar_;
-    for (double& x : v) x /= double(vbarSamples_);
-    const Correlation corr = velocityCorrelation(p_, box_, v);
-    const double xi = correlationLength(corr.r, corr.c);
-    if (std::isfinite(xi)) j["correlationLength"] = xi;
+  const std::size_t windows = windowXi_.size();
+  if (windows > 0) {
+    const double dr = 0.25;  // velocityCorrelation's bins
+    std::vector<double> r(corrSum_.size()), c(corrSum_.size());
+    for (std::size_t b = 0; b < r.size(); ++b) {
+      r[b] = (double(b) + 0.5) * dr;
+      c[b] = corrSum_[b] / double(windows);
+    }
+    const Decay fit = correlationFit(r, c);
+    if (std::isfinite(fit.xi)) j["correlationLength"] = fit.xi;
+    std::vector<double> xs;
+    for (double x : windowXi_)
+      if (std::isfinite(x)) xs.push_back(x);
+    double m = 0.0, var = 0.0;
+    for (double x : xs) m += x;
+    m = xs.empty() ? std::nan("") : m / double(xs.size());
+    for (double x : xs) var += (x - m) * (x - m);
+    auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+    j["correlation"] = {{"xi", num(fit.xi)},
+                        {"xiFitError", num(fit.error)},
+                        {"windows", windows},
+                        {"windowStrain", box_.gammaDot * double(window_) * integ_.dt},
+                        {"xiOfWindows", num(m)},
+                        {"xiOfWindowsError", xs.size() > 1 ? num(std::sqrt(var / double(xs.size() - 1) / double(xs.size())))
+                                                           : nlohmann::json()},
+                        {"windowsWithoutDecay", windows - xs.size()},
+                        {"halfBox", 0.5 * box_.L.minCoeff()}};
     writeAtomically(cfg_.output + "/correlation.csv", [&](std::ostream& o) {
       o << "r,C,pairs\n";
-      for (std::size_t b = 0; b < corr.r.size(); ++b) o << corr.r[b] << "," << corr.c[b] << "," << corr.n[b] << "\n";
+      for (std::size_t b = 0; b < r.size(); ++b) o << r[b] << "," << c[b] << "," << corrPairs_[b] << "\n";
     });
   }
+  // Section IV: the second harmonic of every angular distribution
+  auto harmonicJson = [&](auto bins) {
+    std::vector<Fourier2> f;
+    for (const Sample* s : steady) f.push_back(secondHarmonic(bins(*s), kAngleBins));
+    const Harmonic h = harmonicOf(f);
+    auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+    return nlohmann::json{{"mean", num(h.mean.mean)},       {"meanError", num(h.mean.error)},
+                          {"amplitude", num(h.amplitude)},  {"amplitudeError", num(h.amplitudeError)},
+                          {"relative", num(h.relative)},    {"relativeError", num(h.relativeError)},
+                          {"axisDeg", num(h.axisDeg)},      {"axisErrorDeg", num(h.axisErrorDeg)}};
+  };
+  nlohmann::json radial;
+  for (int d = 0; d < kRadialDefinitions; ++d) {
+    radial["contact"][radialName(d)] = harmonicJson([d](const Sample& s) { return s.contactRadial[d]; });
+    radial["lubrication"][radialName(d)] = harmonicJson([d](const Sample& s) { return s.lubRadial[d]; });
+  }
+  radial["relativeVelocity"] = harmonicJson([](const Sample& s) { return s.relVelByAngle; });
+  j["radial"] = radial;
   writeAtomically(cfg_.output + "/summary.json", [&](std::ostream& o) { o << j.dump(2) << "\n"; });
-  // Fig. 4: steady-state distributions by direction, each scaled by its maximum
-  double cb[kAngleBins] = {}, lb[kAngleBins] = {}, vb[kAngleBins] = {};
+  // Fig. 4: steady-state distributions by direction, each scaled by its
+  // largest magnitude (the signed ones keep their sign)
+  RadialBins cb = {}, lb = {};
+  double vb[kAngleBins] = {};
   for (const Sample* s : steady)
     for (int b = 0; b < kAngleBins; ++b) {
-      cb[b] += s->contactByAngle[b];
-      lb[b] += s->lubByAngle[b];
+      for (int d = 0; d < kRadialDefinitions; ++d) {
+        cb[d][b] += s->contactRadial[d][b];
+        lb[d][b] += s->lubRadial[d][b];
+      }
       vb[b] += s->relVelByAngle[b];
     }
   auto maxOf = [](const double* a) {
     double m = 0.0;
-    for (int b = 0; b < kAngleBins; ++b) m = std::max(m, a[b]);
+    for (int b = 0; b < kAngleBins; ++b) m = std::max(m, std::fabs(a[b]));
     return m > 0.0 ? m : 1.0;
   };
-  const double mc = maxOf(cb), ml = maxOf(lb), mv = maxOf(vb);
   writeAtomically(cfg_.output + "/radial.csv", [&](std::ostream& o) {
-    o << "angle_deg,contact_force,lubrication_force,relative_velocity\n";
-    for (int b = 0; b < kAngleBins; ++b)
-      o << (b + 0.5) * 180.0 / kAngleBins << "," << cb[b] / mc << "," << lb[b] / ml << "," << vb[b] / mv << "\n";
+    o << "angle_deg,contact_force,lubrication_force,relative_velocity";
+    for (int d = 1; d < kRadialDefinitions; ++d) o << ",contact_" << radialName(d) << ",lubrication_" << radialName(d);
+    o << "\n";
+    for (int b = 0; b < kAngleBins; ++b) {
+      o << (b + 0.5) * 180.0 / kAngleBins << "," << cb[kByPair][b] / maxOf(cb[kByPair]) << ","
+        << lb[kByPair][b] / maxOf(lb[kByPair]) << "," << vb[b] / maxOf(vb);
+      for (int d = 1; d < kRadialDefinitions; ++d)
+        o << "," << cb[d][b] / maxOf(cb[d]) << "," << lb[d][b] / maxOf(lb[d]);
+      o << "\n";
+    }
   });
   writeSnapshot(cfg_.output + "/final.xyz");
 }
@@ -341,7 +419,8 @@ namespace {
 
 // 4: damper slabs by the lower sphere of each pair (two colours)
 // 5: samples and pair sums carry the dissipation and the mean spin
-const char kMagic[] = "demShear-checkpoint-5";
+// 6: three readings of the radial distributions; correlation windows back to back
+const char kMagic[] = "demShear-checkpoint-6";
 
 template <class T>
 void put(std::ostream& o, const T& v) {
@@ -410,6 +489,9 @@ void Simulation::writeCheckpoint(const std::string& path) const {
         for (const Sample& s : samples_) put(o, s);
         putVec(o, vbar_);
         put(o, vbarSamples_);
+        putVec(o, corrSum_);
+        putVec(o, corrPairs_);
+        putVec(o, windowXi_);
       },
       true);
 }
@@ -469,6 +551,9 @@ void Simulation::restart(const std::string& path) {
     for (Sample& s : samples_) get(in, s);
     getVec(in, vbar_);
     get(in, vbarSamples_);
+    getVec(in, corrSum_);
+    getVec(in, corrPairs_);
+    getVec(in, windowXi_);
   } catch (const ConfigError&) {
     throw;
   } catch (const std::exception& e) {

@@ -23,7 +23,8 @@ struct Sample {
   double spinZ;                  ///< mean angular velocity about z (the vorticity axis)
   double dissipationLubrication; ///< power the lubrication takes, per volume (PairSums)
   double dissipationFriction;    ///< power the sliding contacts take, per volume
-  double contactByAngle[kAngleBins], lubByAngle[kAngleBins], relVelByAngle[kAngleBins];
+  RadialBins contactRadial, lubRadial;  ///< Fig. 4, every reading (RadialDefinition)
+  double relVelByAngle[kAngleBins];
 };
 
 class Simulation {
@@ -59,6 +60,8 @@ class Simulation {
   void setIntervals();
   void configureList();
   void writeSnapshot(const std::string& path) const;
+  /// The correlation of the window that just ended (eq. 5), added to the sums
+  void closeCorrelationWindow();
 
   RunConfig cfg_;
   Particles p_;
@@ -72,8 +75,12 @@ class Simulation {
   long sampleEvery_ = 1;
   long checkpointEvery_ = 0;
   long snapshotEvery_ = 0;
-  std::vector<double> vbar_;  ///< summed peculiar velocities over the correlation window
+  std::vector<double> vbar_;  ///< summed peculiar velocities over the current correlation window
   long vbarSamples_ = 0;
+  std::vector<double> corrSum_;    ///< C(r) summed over the finished windows
+  std::vector<long> corrPairs_;    ///< pairs per bin, summed likewise
+  std::vector<double> windowXi_;   ///< xi of each finished window (NaN where C does not decay)
+  long window_ = 0;                ///< steps per correlation window
 };
 
 }  // namespace demShear

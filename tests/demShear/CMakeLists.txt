@@ -2,7 +2,7 @@
 add_executable(demShearTests
   state/BoxTest.cpp state/NeighbourListTest.cpp
   physics/PairForcesTest.cpp physics/ForceFieldThreadsTest.cpp
-  analysis/StressTest.cpp analysis/CorrelationTest.cpp analysis/FitTest.cpp
+  analysis/StressTest.cpp analysis/CorrelationTest.cpp analysis/FitTest.cpp analysis/MicrostructureTest.cpp
   io/CoefficientsFileTest.cpp io/ConfigTest.cpp
   SimulationTest.cpp SweepTest.cpp)
 target_include_directories(demShearTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

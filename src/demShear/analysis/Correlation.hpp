@@ -78,26 +78,50 @@ inline Correlation velocityCorrelation(const Particles& p, const LeesEdwardsBox&
   return out;
 }
 
+/// xi of C(r) = k exp(-r/xi) and its standard error from the fit's residuals
+struct Decay {
+  double xi = std::nan("");
+  double error = std::nan("");  ///< NaN with 3 bins or an exact fit's zero residuals of fewer
+};
+
 /// Least-squares fit of ln C = ln k - r/xi over the bins from rMin on, up to
-/// the first bin where C is not positive (noise). Returns xi, or NaN when
-/// fewer than 3 bins qualify or C does not decay.
-inline double correlationLength(const std::vector<double>& r, const std::vector<double>& c,
-                                double rMin = 1.0) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int m = 0;
+/// the first bin where C is not positive (noise). xi is NaN when fewer than 3
+/// bins qualify or C does not decay; its error, sigma_slope/slope^2, needs 4.
+inline Decay correlationFit(const std::vector<double>& r, const std::vector<double>& c, double rMin = 1.0) {
+  std::vector<double> xs, ys;
   for (std::size_t b = 0; b < r.size(); ++b) {
     if (r[b] < rMin) continue;
     if (!(c[b] > 0.0)) break;
-    const double y = std::log(c[b]);
-    sx += r[b];
-    sy += y;
-    sxx += r[b] * r[b];
-    sxy += r[b] * y;
-    ++m;
+    xs.push_back(r[b]);
+    ys.push_back(std::log(c[b]));
   }
-  if (m < 3) return std::nan("");
+  Decay d;
+  const double m = double(xs.size());
+  if (xs.size() < 3) return d;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k < xs.size(); ++k) {
+    sx += xs[k];
+    sy += ys[k];
+    sxx += xs[k] * xs[k];
+    sxy += xs[k] * ys[k];
+  }
   const double slope = (m * sxy - sx * sy) / (m * sxx - sx * sx);
-  return slope < 0.0 ? -1.0 / slope : std::nan("");
+  if (!(slope < 0.0)) return d;
+  d.xi = -1.0 / slope;
+  if (xs.size() >= 4) {
+    const double intercept = (sy - slope * sx) / m;
+    double ssr = 0.0;
+    for (std::size_t k = 0; k < xs.size(); ++k) ssr += std::pow(ys[k] - intercept - slope * xs[k], 2);
+    const double sxxc = sxx - sx * sx / m;
+    d.error = std::sqrt(ssr / (m - 2.0) / sxxc) / (slope * slope);
+  }
+  return d;
+}
+
+/// xi alone (correlationFit)
+inline double correlationLength(const std::vector<double>& r, const std::vector<double>& c,
+                                double rMin = 1.0) {
+  return correlationFit(r, c, rMin).xi;
 }
 
 }  // namespace demShear

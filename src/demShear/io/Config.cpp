@@ -56,6 +56,7 @@ void RunConfig::readToml(const std::string& path, const std::vector<std::string>
       {"run", "sampleStrain", 'd', &sampleStrain},
       {"run", "checkpointStrain", 'd', &checkpointStrain},
       {"run", "snapshotStrain", 'd', &snapshotStrain},
+      {"run", "correlationDisplacement", 'd', &correlationDisplacement},
       {"run", "threads", 'i', &threads},
       {"run", "output", 's', &output},
   };
@@ -156,6 +157,8 @@ void RunConfig::validate() const {
   check(dtSafety > 0.0 && dtSafety <= 1.0, "dtSafety", "dtSafety", "must lie in (0, 1]", dtSafety);
   check(sampleStrain > 0.0, "sampleStrain", "sampleStrain", "must be > 0", sampleStrain);
   check(checkpointStrain >= 0.0, "checkpointStrain", "checkpointStrain", "must be >= 0", checkpointStrain);
+  check(correlationDisplacement > 0.0, "correlationDisplacement", "correlationDisplacement", "must be > 0",
+        correlationDisplacement);
   check(snapshotStrain >= 0.0, "snapshotStrain", "snapshotStrain", "must be >= 0", snapshotStrain);
   check(threads >= 0, "threads", "--threads", "must be >= 0", double(threads));
 }
@@ -169,7 +172,7 @@ std::string RunConfig::fingerprint() const {
     << " hOuter=" << hOuter << " normalLubrication=" << normalLubrication
     << " tangentialLubrication=" << tangentialLubrication << " lubricationTorque=" << lubricationTorque
     << " preset=" << preset << " dtSafety=" << dtSafety << " sampleStrain=" << sampleStrain
-    << " checkpointStrain=" << checkpointStrain;
+    << " checkpointStrain=" << checkpointStrain << " correlationDisplacement=" << correlationDisplacement;
   return s.str();
 }
 

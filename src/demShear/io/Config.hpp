@@ -40,6 +40,7 @@ struct RunConfig {
   double sampleStrain = 0.005;     ///< strain between stress samples [-]
   double checkpointStrain = 0.5;   ///< strain between checkpoints (0: none) [-]
   double snapshotStrain = 0.0;     ///< strain between particle snapshots (0: final only) [-]
+  double correlationDisplacement = 0.5;  ///< mean displacement by the mean flow over one eq. 5 window [d]
   std::int64_t threads = 0;        ///< OpenMP threads (0: all) [-]
   std::string output = "demShear-run";  ///< output folder
 

@@ -172,7 +172,7 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
             s.contactVirial += rij * fc.transpose();
             s.contactFabric += g.n * g.n.transpose();
             ++s.contacts;
-            s.contactByAngle[angleBin(g.n.x(), g.n.y())] += fc.norm();
+            addRadial(s.contactRadial, g.n, fc);
           }
         } else if (list.hx[k] != 0.0 || list.hy[k] != 0.0 || list.hz[k] != 0.0) {
           list.hx[k] = list.hy[k] = list.hz[k] = 0.0;  // out of contact: history dropped
@@ -211,7 +211,7 @@ PairSums ForceField::computeImpl(const Particles& p, const LeesEdwardsBox& box,
           if (Sums) {
             s.lubricationDissipation -= fl.dot(dv) + tli.dot(wi) + tlj.dot(wj);
             s.fluidVirial += rij * fl.transpose();
-            if (!implicitNormal) s.lubByAngle[angleBin(g.n.x(), g.n.y())] += fl.norm();
+            if (!implicitNormal) addRadial(s.lubRadial, g.n, fl);
             if (g.h > 0.0) {
               s.lubFabric += g.n * g.n.transpose();
               ++s.lubricated;
@@ -368,7 +368,7 @@ void ForceField::sweepDampers(Particles& p, std::vector<PairSums>* part) {
             s->lubricationDissipation -= J * (vn + 0.5 * J * (imi + imj)) / h;
             const Vec3 F = Jn / h;  // the half step's mean normal lubrication force on i
             s->fluidVirial += (e.r * d.n) * F.transpose();
-            s->lubByAngle[angleBin(d.n.x(), d.n.y())] += (F + e.tangential).norm();
+            addRadial(s->lubRadial, d.n, F + e.tangential);
           }
         }
       }

@@ -56,6 +56,31 @@ inline int angleBin(double x, double y) noexcept {
   return b >= kAngleBins ? kAngleBins - 1 : b;
 }
 
+/// Three readings of the paper's "radial force distributions" (Fig. 4: "the
+/// radial directions (in the xy-plane) and relative magnitudes" of the pair
+/// forces), each binned over [0, pi):
+///  - ByPair: the force's magnitude |F| by the direction of the pair, n;
+///  - ByForce: the magnitude of the force's xy part by that part's own
+///    direction (a tangential force counts along its own line, at right
+///    angles to n);
+///  - SignedNormal: F.n by the direction of n, positive where the pair is
+///    pushed apart (compression), negative where it is pulled together
+///    (the lubrication of separating pairs).
+enum RadialDefinition { kByPair = 0, kByForce = 1, kSignedNormal = 2, kRadialDefinitions = 3 };
+inline const char* radialName(int d) {
+  static const char* names[kRadialDefinitions] = {"byPair", "byForce", "signedNormal"};
+  return names[d];
+}
+using RadialBins = double[kRadialDefinitions][kAngleBins];
+
+/// Add the force F on i of a pair with unit vector n to every reading
+inline void addRadial(RadialBins& bins, const Vec3& n, const Vec3& F) noexcept {
+  const int pair = angleBin(n.x(), n.y());
+  bins[kByPair][pair] += F.norm();
+  bins[kByForce][angleBin(F.x(), F.y())] += std::hypot(F.x(), F.y());
+  bins[kSignedNormal][pair] += F.dot(n);
+}
+
 /// Pair sums of one force evaluation
 struct PairSums {
   Mat3 contactVirial = Mat3::Zero();  ///< sum over pairs of r_ij F_ij^c
@@ -72,16 +97,18 @@ struct PairSums {
   /// nothing on average)
   double lubricationDissipation = 0.0;
   double frictionDissipation = 0.0;
-  // Fig. 4: force magnitudes by direction of n in the xy plane, and the
-  // peculiar relative velocity of interacting pairs by its own direction
-  double contactByAngle[kAngleBins] = {};
-  double lubByAngle[kAngleBins] = {};
+  // Fig. 4: the pair forces of each network in the xy plane (RadialDefinition),
+  // and the peculiar relative velocity of interacting pairs by its own direction
+  RadialBins contactRadial = {};
+  RadialBins lubRadial = {};
   double relVelByAngle[kAngleBins] = {};
 
   PairSums& operator+=(const PairSums& o) {
     for (int b = 0; b < kAngleBins; ++b) {
-      contactByAngle[b] += o.contactByAngle[b];
-      lubByAngle[b] += o.lubByAngle[b];
+      for (int d = 0; d < kRadialDefinitions; ++d) {
+        contactRadial[d][b] += o.contactRadial[d][b];
+        lubRadial[d][b] += o.lubRadial[d][b];
+      }
       relVelByAngle[b] += o.relVelByAngle[b];
     }
     contactVirial += o.contactVirial;

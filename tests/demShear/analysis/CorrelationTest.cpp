@@ -82,3 +82,32 @@ TEST(Correlation, CellSearchFindsEveryPairOfTheShearedBox) {
     }
   }
 }
+
+// The fit's error: over many noisy realisations of ln C = ln k - r/xi + noise,
+// the scatter of the fitted xi is what each fit reports as its error.
+TEST(Correlation, FitErrorIsTheScatterOverRealisations) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  std::vector<double> xi, err;
+  for (int k = 0; k < 2000; ++k) {
+    std::vector<double> r, c;
+    for (int b = 0; b < 24; ++b) {
+      r.push_back(1.125 + 0.25 * b);
+      c.push_back(2.0 * std::exp(-r.back() / 1.3 + noise(rng)));
+    }
+    const Decay d = correlationFit(r, c);
+    xi.push_back(d.xi);
+    err.push_back(d.error);
+  }
+  double m = 0, e = 0, v = 0;
+  for (std::size_t k = 0; k < xi.size(); ++k) {
+    m += xi[k];
+    e += err[k];
+  }
+  m /= double(xi.size());
+  e /= double(xi.size());
+  for (double x : xi) v += (x - m) * (x - m);
+  const double scatter = std::sqrt(v / double(xi.size() - 1));
+  EXPECT_NEAR(m, 1.3, 0.01);
+  EXPECT_NEAR(e / scatter, 1.0, 0.1) << "reported " << e << ", scatter " << scatter;
+}
