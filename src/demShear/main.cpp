@@ -20,6 +20,7 @@
 #include "Simulation.hpp"
 #include "Sweep.hpp"
 #include "analysis/Fit.hpp"
+#include "commands/Microstructure.hpp"
 #include "io/CoefficientsFile.hpp"
 
 #include <map>
@@ -220,6 +221,14 @@ int main(int argc, char** argv) {
   curve->add_option("--coeffs", coeffFile, "coefficient file")->required()->check(CLI::ExistingFile);
   curve->add_option("--table", table, "flowcurve.csv: which phi, etaHat and rate range")->required()->check(CLI::ExistingFile);
 
+  std::vector<std::string> microRuns;
+  std::string microCsv;
+  CLI::App* micro = app.add_subcommand(
+      "microstructure", "Section IV's table from finished runs: second harmonics of Fig. 4's distributions, fabric, xi");
+  micro->add_option("runs", microRuns, "run folders (summary.json) or sweep folders (points/*/summary.json)")
+      ->required();
+  micro->add_option("--output", microCsv, "CSV with one row per run (columns by name, for plots)");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -376,6 +385,11 @@ int main(int argc, char** argv) {
           if (std::fabs(phi - c.phiC) > 1e-4) row(phi, g, eta);
         }
       }
+      return 0;
+    }
+    if (micro->parsed()) {
+      microstructureTable(microRuns, microCsv);
+      if (!microCsv.empty()) std::printf("%s\n", microCsv.c_str());
       return 0;
     }
     if (bench->parsed()) {

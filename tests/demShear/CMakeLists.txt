@@ -35,3 +35,9 @@ if(DEMSHEAR_WITH_MPI)
   set_tests_properties(demShear.sweep.mpiRanksGiveTheSameTable PROPERTIES TIMEOUT 600
                        ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
+
+# demShear microstructure: what it cannot read is named
+add_test(NAME demShear.badInput.microstructureNoRun
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "nowhere: neither a run folder \\(summary.json\\) nor a sweep folder \\(points/\\)" ${ds} microstructure nowhere)
+add_test(NAME demShear.badInput.microstructureNotASummary
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "bad.toml: not a demShear summary" ${ds} microstructure ${CMAKE_CURRENT_SOURCE_DIR}/inputs/bad.toml)
