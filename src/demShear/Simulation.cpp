@@ -53,7 +53,8 @@ void Simulation::initialise() {
     p_.vx[i] = box_.streaming(p_.y[i]);
     p_.wz[i] = -0.5 * box_.gammaDot;
   }
-  integ_.dt = stableTimeStep(p_, ff_, cfg_.dtSafety);
+  // the contact and damper limits, and a small strain per step (Integrator.hpp)
+  integ_.dt = std::min(stableTimeStep(p_, ff_, cfg_.dtSafety), kMaxStepStrain / box_.gammaDot);
   configureList();
   const double minL = box_.L.minCoeff();
   if (minL < 2.0 * (list_.cutoff + list_.skin))
@@ -117,7 +118,7 @@ void Simulation::sample() {
 }
 
 void Simulation::run(bool progress, long stopAtStep) {
-  fs::create_directories(cfg_.output);
+  ensureWritableFolder(cfg_.output);  // before the first step, not at the first checkpoint
   const long total = long(std::ceil(cfg_.strain / (box_.gammaDot * integ_.dt) - 1e-9));
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
@@ -301,6 +302,7 @@ void Simulation::writeResults() const {
   j["tangentialLubrication"] = cfg_.tangentialLubrication;
   j["lubricationTorque"] = cfg_.lubricationTorque;
   j["preset"] = cfg_.preset;
+  j["settings"] = cfg_.fingerprint();  // what a sweep compares before it reuses this point
   j["lengthUnit"] = "small-particle diameter d";
   j["strain"] = box_.strain;
   j["timeStep"] = integ_.dt;

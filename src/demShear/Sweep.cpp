@@ -61,12 +61,27 @@ void SweepConfig::readToml(const std::string& path) {
   numbers("etaHat", etaHat, false);
   std::vector<double> sd;
   numbers("seeds", sd, false);
+  // a value twice would run once and count twice (and race in one folder)
+  auto once = [&](const std::string& key, const std::vector<double>& v) {
+    for (std::size_t a = 0; a < v.size(); ++a)
+      for (std::size_t b = a + 1; b < v.size(); ++b)
+        if (v[a] == v[b]) {
+          std::ostringstream m;
+          m << where(*s->get(key), key) << ": " << v[a] << " is listed twice";
+          throw ConfigError(m.str());
+        }
+  };
+  once("phi", phi);
+  once("gammaDotHat", gammaDotHat);
+  if (s->get("etaHat")) once("etaHat", etaHat);
+  if (!sd.empty()) once("seeds", sd);
   if (!sd.empty()) {
     seeds.clear();
     for (double v : sd) seeds.push_back(std::int64_t(v));
   }
   if (auto o = (*s)["output"].value<std::string>()) output = *o;
   if (auto j = (*s)["jobs"].value<std::int64_t>()) jobs = *j;
+  if (jobs < 0) throw ConfigError(where(*s->get("jobs"), "jobs") + ": must be >= 0 (0: one point per core)");
   // every point must be valid on its own
   for (double p : phi)
     for (double g : gammaDotHat)
@@ -90,6 +105,43 @@ std::string pointName(double phi, double g, double eta, std::int64_t seed) {
 }
 
 }  // namespace
+
+bool finishedWithTheseSettings(const std::string& dir, const RunConfig& c) {
+  const std::string path = dir + "/summary.json";
+  if (!fs::exists(path)) return false;
+  nlohmann::json j;
+  try {
+    std::ifstream in(path);
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    // written atomically by demShear: whatever broke it, the point runs again
+    std::fprintf(stderr, "sweep: %s is not readable JSON (%s): the point runs again\n", path.c_str(), e.what());
+    return false;
+  }
+  const std::string now = c.fingerprint();
+  const std::string then = j.contains("settings") && j["settings"].is_string() ? j["settings"].get<std::string>() : "";
+  if (then == now) return true;
+  // name the settings that differ (the fingerprint is "key=value key=value ...")
+  auto split = [](const std::string& f) {
+    std::map<std::string, std::string> m;
+    std::istringstream in(f);
+    for (std::string kv; in >> kv;) {
+      const auto eq = kv.find('=');
+      if (eq != std::string::npos) m[kv.substr(0, eq)] = kv.substr(eq + 1);
+    }
+    return m;
+  };
+  const auto a = split(then), b = split(now);
+  std::string diff;
+  for (const auto& [k, v] : b) {
+    auto it = a.find(k);
+    const std::string old = it == a.end() ? "(not recorded)" : it->second;
+    if (old != v) diff += "\n    " + k + ": " + old + " there, " + v + " now";
+  }
+  if (then.empty()) diff = "\n    (the point was run by a demShear that did not record its settings)";
+  throw ConfigError(path + " was computed with other settings:" + diff +
+                    "\n  use another [sweep] output folder, or remove " + dir + " to run the point again");
+}
 
 std::string runSweep(const SweepConfig& s, bool progress) {
   struct Point {
@@ -125,14 +177,15 @@ std::string runSweep(const SweepConfig& s, bool progress) {
       if (m >= mine.size()) return;
       const Point& pt = points[mine[m]];
       try {
-        if (!fs::exists(pt.dir + "/summary.json")) {
-          RunConfig c = s.base;
-          c.phi = pt.phi;
-          c.gammaDotHat = pt.g;
-          c.etaHat = pt.eta;
-          c.seed = pt.seed;
-          c.threads = 1;
-          c.output = pt.dir;
+        RunConfig c = s.base;
+        c.phi = pt.phi;
+        c.gammaDotHat = pt.g;
+        c.etaHat = pt.eta;
+        c.seed = pt.seed;
+        c.threads = 1;
+        c.output = pt.dir;
+        c.applyPreset();
+        if (!finishedWithTheseSettings(pt.dir, c)) {
           Simulation sim(c);
           if (fs::exists(pt.dir + "/checkpoint.bin"))
             sim.restart(pt.dir + "/checkpoint.bin");

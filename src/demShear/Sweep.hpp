@@ -13,8 +13,9 @@
 //   output = "sweep"     # folder: points/<point>/ and flowcurve.csv
 //   jobs = 0             # points at a time (0: one per core)
 //
-// Resuming: a point whose summary.json exists is skipped; a point with a
-// checkpoint continues from it. A killed sweep loses at most the points in
+// Resuming: a point whose summary.json exists is skipped when it was computed
+// with the same settings, refused (naming the settings that differ) when not;
+// a point with a checkpoint continues from it. A killed sweep loses at most the points in
 // progress since their last checkpoint.
 //
 // MPI: `mpirun -np R demShear sweep FILE` splits the points between the R
@@ -41,6 +42,12 @@ struct SweepConfig {
 
   void readToml(const std::string& path);
 };
+
+/// Whether dir holds a finished run of exactly these settings (summary.json
+/// with their fingerprint). A summary of other settings is refused
+/// (ConfigError naming the settings that differ); one that is not JSON
+/// counts as not finished.
+bool finishedWithTheseSettings(const std::string& dir, const RunConfig& c);
 
 /// Run the missing points (this rank's share) and write output/flowcurve.csv;
 /// returns its path on rank 0 and "" on the other ranks

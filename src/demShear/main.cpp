@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <thread>
 #include <utility>
@@ -183,6 +184,8 @@ int main(int argc, char** argv) {
   run->add_flag("--no-lubrication", noLub, "dry granular run (no lubrication forces)");
   run->add_option("--restart", restartFile, "continue from DIR/checkpoint.bin of an interrupted run");
   run->add_flag("--quiet", quiet, "no progress line");
+  bool overwrite = false;
+  run->add_flag("--overwrite", overwrite, "run into a folder that holds another run's results or checkpoint, replacing them");
   std::vector<std::int64_t> seedList;
   run->add_option("--seeds", seedList, "an ensemble: one run per seed (DIR/points/...), concurrently, and DIR/flowcurve.csv with the means and errors over the seeds")
       ->delimiter(',');
@@ -265,6 +268,10 @@ int main(int argc, char** argv) {
 
       if (!seedList.empty()) {
         if (!restartFile.empty()) throw ConfigError("--seeds and --restart do not go together (an ensemble resumes by itself)");
+        for (std::size_t a = 0; a < seedList.size(); ++a)
+          for (std::size_t b = a + 1; b < seedList.size(); ++b)
+            if (seedList[a] == seedList[b])
+              throw ConfigError("--seeds: " + std::to_string(seedList[a]) + " is listed twice");
         // an ensemble is a one-point sweep over the seeds
         SweepConfig sc;
         sc.base = merged;
@@ -276,6 +283,17 @@ int main(int argc, char** argv) {
         sc.base.validate();
         std::printf("%s\n", runSweep(sc, !quiet).c_str());
         return 0;
+      }
+      // another run's results are never replaced without being asked
+      if (restartFile.empty() && !overwrite) {
+        for (const char* f : {"/checkpoint.bin", "/summary.json"}) {
+          const std::string path = merged.output + f;
+          if (!std::filesystem::exists(path)) continue;
+          throw ConfigError(std::string(f) == "/checkpoint.bin"
+                                ? path + " holds an interrupted run: continue it with --restart " + path +
+                                      ", or start again with --overwrite"
+                                : path + " holds a finished run: choose another --output, or replace it with --overwrite");
+        }
       }
       Simulation sim(merged);
       if (!restartFile.empty())

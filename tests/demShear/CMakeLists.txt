@@ -17,7 +17,7 @@ function(bad_run name pattern)
 endfunction()
 bad_run(phiTooHigh "--phi must lie in \\(0, 0.74\\)" --phi 0.8)
 bad_run(tooFewParticles "--particles must be >= 2, got 1" --particles 1)
-bad_run(nonPositiveRate "--gamma-dot-hat must be > 0, got 0" --gamma-dot-hat 0)
+bad_run(nonPositiveRate "--gamma-dot-hat must lie in \\(0, 1\\].*got 0" --gamma-dot-hat 0)
 bad_run(negativeViscosity "--eta-hat must be >= 0, got -1" --eta-hat -1)
 bad_run(negativeFriction "--friction must be >= 0, got -1" --friction -1)
 bad_run(unknownKey "bad.toml:4: run.strian: unknown key" --config ${CMAKE_CURRENT_SOURCE_DIR}/inputs/bad.toml)
@@ -26,6 +26,14 @@ bad_run(badNormalLubricationFlag "--normal-lubrication: .*not in \\{implicit,exp
 bad_run(badNormalLubricationInFile "badNormal.toml:2: lubrication.normal must be \"implicit\" or \"explicit\", got \"semi-implicit\"" --config ${CMAKE_CURRENT_SOURCE_DIR}/inputs/badNormal.toml)
 bad_run(badTangentialLubricationFlag "--tangential-lubrication: .*not in \\{surface,centres,none\\}" --tangential-lubrication centre)
 bad_run(unknownPreset "--preset must be one of \"NessSun2015\", got \"Ness\"" --preset Ness)
+bad_run(rateAboveTheSoftLimit "--gamma-dot-hat must lie in \\(0, 1\\]: at gammaDotHat = 1 a contact is sheared" --gamma-dot-hat 10 --strain 3)
+bad_run(configIsAFolder "inputs: is a folder, not a TOML settings file" --config ${CMAKE_CURRENT_SOURCE_DIR}/inputs)
+bad_run(duplicateSeeds "--seeds: 1 is listed twice" --seeds 1,1)
+bad_run(unwritableOutput "cannot create the output folder /proc/demShear-out: No such file or directory" --output /proc/demShear-out --particles 50 --strain 0.01 --transient-strain 0)
+bad_run(overAnInterruptedRun "interrupted/checkpoint.bin holds an interrupted run: continue it with --restart .*, or start again with --overwrite" --output ${CMAKE_CURRENT_SOURCE_DIR}/inputs/interrupted --particles 50 --strain 0.01 --transient-strain 0)
+bad_run(overAFinishedRun "finished/summary.json holds a finished run: choose another --output, or replace it with --overwrite" --output ${CMAKE_CURRENT_SOURCE_DIR}/inputs/finished --particles 50 --strain 0.01 --transient-strain 0)
+add_test(NAME demShear.badInput.duplicateSweepPoint
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "duplicatePhi.toml:2: sweep.phi: 0.5 is listed twice" ${ds} sweep ${CMAKE_CURRENT_SOURCE_DIR}/inputs/duplicatePhi.toml)
 bad_run(notACheckpoint "--restart .*: not a demShear checkpoint" --restart ${CMAKE_CURRENT_SOURCE_DIR}/inputs/bad.toml)
 
 # Sweeps across MPI ranks: the same table as without MPI

@@ -233,3 +233,18 @@ TEST(Simulation, FluidPressureAveragesToZero) {
     EXPECT_LT(error, 0.5 * p);
   }
 }
+
+// The time step bounds the strain of a step (a fast shear must not carry a
+// pair through a contact in a few steps): at gammaDotHat 0.5 a step is
+// strain 0.01, at 1e-3 the contact time sets it as before
+TEST(Simulation, TimeStepBoundsTheStrainOfAStep) {
+  RunConfig c = small("demShearStepStrain");
+  c.gammaDotHat = 0.5;
+  Simulation fast(c);
+  fast.initialise();
+  EXPECT_NEAR(fast.timeStep() * c.gammaDotHat, 0.01, 1e-15);
+  c.gammaDotHat = 1e-3;
+  Simulation slow(c);
+  slow.initialise();
+  EXPECT_NEAR(slow.timeStep(), 0.1 * std::sqrt(M_PI / 12.0), 1e-12);  // 0.1 sqrt(m_eff/kn)
+}

@@ -40,3 +40,71 @@ TEST(Sweep, EnsembleMeanIsTheMeanOfTheSeeds) {
   runSweep(s, false);  // resumes: nothing left to run, same table
   EXPECT_EQ(readFlowCurve(table)[0].sigma, rows[0].sigma);
 }
+
+namespace {
+
+SweepConfig tinySweep(const std::string& name) {
+  SweepConfig s;
+  s.base.particles = 150;
+  s.base.strain = 0.2;
+  s.base.transientStrain = 0.05;
+  s.base.checkpointStrain = 0.0;
+  s.phi = {0.55};
+  s.gammaDotHat = {4e-2};
+  s.etaHat = {2.15e-3};
+  s.seeds = {1};
+  s.jobs = 1;
+  s.output = (std::filesystem::temp_directory_path() / name).string();
+  std::filesystem::remove_all(s.output);
+  return s;
+}
+
+std::string onlyPoint(const SweepConfig& s) {
+  return std::filesystem::directory_iterator(s.output + "/points")->path().string();
+}
+
+}  // namespace
+
+// A resumed sweep reads its finished points and does not run them again:
+// their files are left as they were
+TEST(Sweep, ResumeLeavesFinishedPointsUntouched) {
+  const SweepConfig s = tinySweep("demShearResume");
+  runSweep(s, false);
+  const std::string summary = onlyPoint(s) + "/summary.json";
+  const auto written = std::filesystem::last_write_time(summary);
+  std::ofstream(onlyPoint(s) + "/timeseries.csv", std::ios::app) << "# marker\n";
+  runSweep(s, false);
+  EXPECT_EQ(std::filesystem::last_write_time(summary), written);
+  std::ifstream ts(onlyPoint(s) + "/timeseries.csv");
+  std::string text((std::istreambuf_iterator<char>(ts)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("# marker"), std::string::npos) << "the finished point was run again";
+}
+
+// A finished point of other settings (here N) is never taken for this sweep's:
+// the sweep stops and names what differs
+TEST(Sweep, FinishedPointOfOtherSettingsIsRefusedNamingTheDifference) {
+  SweepConfig s = tinySweep("demShearStale");
+  runSweep(s, false);
+  s.base.particles = 160;
+  try {
+    runSweep(s, false);
+    FAIL() << "a point of N = 150 was reused for N = 160";
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("was computed with other settings"), std::string::npos) << what;
+    EXPECT_NE(what.find("particles: 150 there, 160 now"), std::string::npos) << what;
+  }
+}
+
+// A summary that is not JSON (demShear writes them atomically: something
+// else broke it) does not stop the sweep: the point runs again
+TEST(Sweep, CorruptSummaryIsRunAgain) {
+  const SweepConfig s = tinySweep("demShearCorrupt");
+  runSweep(s, false);
+  const std::string summary = onlyPoint(s) + "/summary.json";
+  std::ofstream(summary) << "{ \"sigmaXYHat\": ";
+  const std::string table = runSweep(s, false);
+  std::ifstream in(summary);
+  EXPECT_NO_THROW(nlohmann::json::parse(in));
+  EXPECT_EQ(readFlowCurve(table).size(), 1u);
+}

@@ -1,5 +1,6 @@
 #include "Config.hpp"
 
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 #include <toml++/toml.h>
@@ -17,6 +18,8 @@ std::string where(const toml::node& n, const std::string& path, const std::strin
 }  // namespace
 
 void RunConfig::readToml(const std::string& path, const std::vector<std::string>& otherTables) {
+  if (std::filesystem::is_directory(path)) throw ConfigError(path + ": is a folder, not a TOML settings file");
+  if (!std::filesystem::exists(path)) throw ConfigError(path + ": no such file");
   toml::table t;
   try {
     t = toml::parse_file(path);
@@ -130,7 +133,11 @@ void RunConfig::validate() const {
         "must lie in (0, 0.74): no packing of spheres is denser than 0.74", phi);
   check(particles >= 2, "particles", "--particles", "must be >= 2", double(particles));
   check(sizeRatio >= 1.0, "sizeRatio", "sizeRatio", "must be >= 1", sizeRatio);
-  check(gammaDotHat > 0.0, "gammaDotHat", "--gamma-dot-hat", "must be > 0", gammaDotHat);
+  check(gammaDotHat > 0.0 && gammaDotHat <= 1.0, "gammaDotHat", "--gamma-dot-hat",
+        "must lie in (0, 1]: at gammaDotHat = 1 a contact is sheared by a diameter in its own relaxation time, "
+        "the overlaps are of the order of the particles (the paper's soft limit); beyond it the linear-spring "
+        "model has no meaning",
+        gammaDotHat);
   check(etaHat >= 0.0, "etaHat", "--eta-hat", "must be >= 0", etaHat);
   check(friction >= 0.0, "friction", "--friction", "must be >= 0", friction);
   check(ktOverKn >= 0.0, "ktOverKn", "ktOverKn", "must be >= 0", ktOverKn);

@@ -19,6 +19,9 @@
 //     centres only, m_t = m_eff; no limit without tangential lubrication.
 // The default safety 0.1 resolves a collision with ~30 steps and keeps each
 // explicit damper at c dt/m <= 0.1, well inside the explicit limit of 2.
+// The strain of a step is bounded too, gammaDot dt <= kMaxStepStrain: the
+// affine motion must not carry a pair through a contact in a few steps (at
+// the paper's etaHat this binds from gammaDotHat ~ 0.2 on).
 #pragma once
 
 #include <algorithm>
@@ -35,6 +38,8 @@
 #endif
 
 namespace demShear {
+
+constexpr double kMaxStepStrain = 0.01;
 
 inline double stableTimeStep(const Particles& p, const ForceField& ff, double safety) {
   double aMin = 1e300;
