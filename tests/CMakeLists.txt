@@ -5,8 +5,10 @@ add_executable(rheologyTests
   rheology/NessSunLawTest.cpp
   rheology/StressRatioTest.cpp
   rheology/ClassicLawsTest.cpp
-  rheology/FlowCurveTest.cpp)
+  rheology/FlowCurveTest.cpp
+  rheology/NessSunSchemaTest.cpp)
 target_link_libraries(rheologyTests PRIVATE rheology GTest::gtest_main)
+target_compile_definitions(rheologyTests PRIVATE SVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(rheologyTests DISCOVERY_TIMEOUT 60)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/demShear/CMakeLists.txt AND TARGET demShearCore)

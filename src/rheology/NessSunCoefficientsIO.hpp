@@ -1,7 +1,7 @@
-// Keyword names of the Ness & Sun coefficients, shared by everything outside
-// OpenFOAM that reads or writes them (the tutorials' semi-analytic tool,
-// demShear fit and verify): the same names as the NessSunCoeffs keywords of
-// the OpenFOAM model, so that a file written here is included as is.
+// The Ness & Sun coefficients from the flat "key value" entries of a
+// dictionary (the tutorials' semi-analytic tool reads an expanded
+// NessSunCoeffs), by the keys and ranges of NessSunSchema.hpp: the same names
+// as the NessSunCoeffs keywords of the OpenFOAM model.
 #ifndef SUSPENSION_RHEOLOGY_NESS_SUN_COEFFICIENTS_IO_HPP
 #define SUSPENSION_RHEOLOGY_NESS_SUN_COEFFICIENTS_IO_HPP
 
@@ -11,51 +11,38 @@
 #include <vector>
 
 #include "NessSunLaw.hpp"
+#include "NessSunSchema.hpp"
 
 namespace suspension {
 
-/// (keyword, member) of every scalar coefficient of the law
-inline std::vector<std::pair<const char*, double NessSunCoefficients::*>> nessSunScalarKeys() {
-  return {{"alphaHardC", &NessSunCoefficients::alphaHardC},
-          {"alphaQS", &NessSunCoefficients::alphaQS},
-          {"alphaSoftC", &NessSunCoefficients::alphaSoftC},
-          {"alphaHardF", &NessSunCoefficients::alphaHardF},
-          {"alphaSoftF", &NessSunCoefficients::alphaSoftF},
-          {"betaHardC", &NessSunCoefficients::betaHardC},
-          {"betaQS", &NessSunCoefficients::betaQS},
-          {"betaSoftC", &NessSunCoefficients::betaSoftC},
-          {"betaHardF", &NessSunCoefficients::betaHardF},
-          {"betaSoftF", &NessSunCoefficients::betaSoftF},
-          {"phiC", &NessSunCoefficients::phiC}};
-}
-
-/// (keyword, member) of the stress-ratio coefficients
-inline std::vector<std::pair<const char*, double StressRatioParams::*>> stressRatioKeys() {
-  return {{"alphaK", &StressRatioParams::alphaK}, {"mu0", &StressRatioParams::mu0},
-          {"mu1", &StressRatioParams::mu1},       {"mu2", &StressRatioParams::mu2},
-          {"muT1", &StressRatioParams::muT1},     {"muT2", &StressRatioParams::muT2},
-          {"KT0", &StressRatioParams::KT0}};
-}
-
-/// Coefficients from keyword/value strings; keys not given keep the
-/// defaults (Table I), unknown keys are ignored (a dictionary also holds
-/// d, rho, kn, nuFluid and the OpenFOAM-only keys).
+/// Coefficients from keyword/value strings of an expanded dictionary; keys
+/// not given keep the defaults (Table I), keys that are not coefficients are
+/// left alone (a dictionary also holds d, rho, kn, nuFluid and the
+/// OpenFOAM-only keys). A value that is not a number or lies outside its
+/// range (NessSunSchema.hpp) is refused, naming the key and the range.
 inline NessSunCoefficients coefficientsFromEntries(const std::map<std::string, std::string>& e) {
   NessSunCoefficients c;
-  auto num = [&](const std::string& key, double& out) {
-    auto it = e.find(key);
-    if (it == e.end()) return;
+  for (const CoefficientSpec& k : nessSunSchema()) {
+    auto it = e.find(k.key);
+    if (it == e.end()) continue;
+    double v;
     try {
-      out = std::stod(it->second);
+      std::size_t used = 0;
+      v = std::stod(it->second, &used);
+      if (used != it->second.size()) throw std::invalid_argument("trailing text");
     } catch (const std::exception&) {
-      throw std::runtime_error("coefficient " + key + " is not a number: " + it->second);
+      throw std::runtime_error(std::string("coefficient ") + k.key + " is not a number: " + it->second);
     }
-  };
-  for (const auto& k : nessSunScalarKeys()) num(k.first, c.*(k.second));
-  for (const auto& k : stressRatioKeys()) num(k.first, c.stressRatio.*(k.second));
+    if (!k.allows(v))
+      throw std::runtime_error(std::string("coefficient ") + k.key + " = " + it->second + " is out of range: allowed " +
+                               k.key + " in " + k.range());
+    k.ref(c) = v;
+  }
   auto law = e.find("stressRatioLaw");
   if (law != e.end() && !parseStressRatioLaw(law->second, c.stressRatio.law))
     throw std::runtime_error("stressRatioLaw must be NessSun or Trulsson, got " + law->second);
+  const std::string rel = coefficientRelations(c);
+  if (!rel.empty()) throw std::runtime_error(rel);
   return c;
 }
 

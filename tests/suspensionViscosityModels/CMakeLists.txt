@@ -41,6 +41,12 @@ bad_input(missingSolidFraction "solid fraction field 'alpha.solid'" NessSun
           "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, phiField alpha.solid," -readAlpha)
 bad_input(solidFractionNamedPhi "phiField cannot be 'phi'" NessSun
           "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, phiField phi,")
+bad_input(misspeltOptionalKeyword "Unknown keyword 'phiCC' in dictionary .*NessSunCoeffs.* \\(line 5\\)\\. Allowed for NessSun: .* phiC phiField" NessSun
+          "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, phiCC 0.7,")
+bad_input(misspeltCommonKeyword "Unknown keyword 'nuMaxx' in dictionary .*MaronPierceCoeffs.*Allowed for MaronPierce: .* nuMax" MaronPierce
+          "nuFluid 1e-6, nuMaxx 1e-3,")
+bad_input(trulssonLimitsReversed "muT2 = 0.3 is below muT1 = 0.38" NessSun
+          "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, stressRatioLaw Trulsson, muT2 0.3,")
 bad_input(badAboveMaxPackingMode "aboveMaxPacking clip in .*EilersCoeffs" Eilers
           "nuFluid 1e-6, aboveMaxPacking clip,")
 

@@ -1,6 +1,6 @@
 #include "Fit.hpp"
 
-#include "NessSunCoefficientsIO.hpp"
+#include "NessSunSchema.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -48,31 +48,36 @@ std::vector<FlowPoint> readFlowCurve(const std::string& path) {
     }
     if (v.size() < head.size()) throw std::runtime_error(path + ":" + std::to_string(lineNo) + ": too few columns");
     const std::size_t cC = col("sigmaXY_contact");
+    // what a fit or a comparison needs of a row: a state point and finite stresses
+    auto need = [&](std::size_t c, bool ok, const char* rule) {
+      if (!ok)
+        throw std::runtime_error(path + ":" + std::to_string(lineNo) + ": column " + head[c] + " " + rule + ", got " +
+                                 std::to_string(v[c]));
+    };
+    need(cPhi, v[cPhi] > 0.0 && v[cPhi] < 0.74, "must lie in (0, 0.74)");
+    need(cG, v[cG] > 0.0 && std::isfinite(v[cG]), "must be a finite rate > 0");
+    need(cE, v[cE] >= 0.0 && std::isfinite(v[cE]), "must be a finite viscosity >= 0");
+    need(cS, std::isfinite(v[cS]), "must be a finite stress");
+    need(cP, std::isfinite(v[cP]), "must be a finite pressure");
     out.push_back({v[cPhi], v[cG], v[cE], v[cS], v[cSe], v[cP], v[cPe], v[cF] / v[cS], v[cC], v[cF]});
   }
   return out;
 }
 
 const std::vector<std::string>& fittableCoefficients() {
-  // every scalar coefficient of the law and of eq. 9 (the key names of
-  // NessSunCoefficientsIO.hpp, the same as the OpenFOAM keywords)
+  // every scalar coefficient of the law and of mu(K), in the schema's order
   static const std::vector<std::string> n = [] {
     std::vector<std::string> v;
-    for (const auto& k : suspension::nessSunScalarKeys()) v.push_back(k.first);
-    for (const char* k : {"alphaK", "mu0", "mu1", "mu2"}) v.push_back(k);
+    for (const suspension::CoefficientSpec& k : suspension::nessSunSchema()) v.push_back(k.key);
     return v;
   }();
   return n;
 }
 
 double& coefficientRef(NessSunCoefficients& c, const std::string& n) {
-  for (const auto& k : suspension::nessSunScalarKeys())
-    if (n == k.first) return c.*(k.second);
-  for (const auto& k : suspension::stressRatioKeys())
-    if (n == k.first) return c.stressRatio.*(k.second);
-  std::string all;
-  for (const auto& k : fittableCoefficients()) all += (all.empty() ? "" : ", ") + k;
-  throw std::runtime_error("unknown coefficient " + n + " (allowed: " + all + ")");
+  const suspension::CoefficientSpec* spec = suspension::coefficientSpec(n);
+  if (!spec) throw std::runtime_error("unknown coefficient " + n + " (allowed: " + suspension::coefficientKeys() + ")");
+  return spec->ref(c);
 }
 
 namespace {
@@ -106,28 +111,59 @@ FitResult fitLaw(const std::vector<FlowPoint>& data, const NessSunCoefficients& 
   if (names.empty()) throw std::runtime_error("nothing to fit: give --fit with at least one coefficient");
   for (const FlowPoint& p : data)
     if (!(p.sigma > 0 && p.P > 0) || (kind == Residuals::Split && !(p.sigmaContact > 0 && p.sigmaFluid > 0)))
-      throw std::runtime_error("flow curve has a non-positive stress or pressure (phi " +
-                               std::to_string(p.phi) + ", gammaDotHat " + std::to_string(p.gammaDotHat) + ")");
+      throw std::runtime_error("flow curve has a stress or pressure that is not > 0 (NaN or non-positive) at phi " +
+                               std::to_string(p.phi) + ", gammaDotHat " + std::to_string(p.gammaDotHat) +
+                               ": a log residual needs positive values");
   const int per = kind == Residuals::Split ? 3 : 2;
   const std::size_t m = std::size_t(per) * data.size(), np = names.size();
   if (m <= np) throw std::runtime_error("fewer data than coefficients to fit");
 
-  // Prefactors (alpha*, mu*) must stay positive: they are fitted as their
-  // logarithms. Exponents and phiC are fitted as they are.
-  std::vector<bool> logScale(np);
-  for (std::size_t k = 0; k < np; ++k)
-    logScale[k] = names[k].rfind("alpha", 0) == 0 || names[k].rfind("mu", 0) == 0;
+  for (std::size_t a = 0; a < np; ++a)
+    for (std::size_t b = a + 1; b < np; ++b)
+      if (names[a] == names[b]) throw std::runtime_error("--fit names " + names[a] + " twice");
+
+  // Every fitted value stays in its range (NessSunSchema.hpp): prefactors
+  // (logScale) are fitted as their logarithms, a coefficient bounded on both
+  // sides (phiC in (0, 1)) as the logit ln((v - lo)/(hi - v)), the rest
+  // (the exponents) as they are.
+  std::vector<const suspension::CoefficientSpec*> spec(np);
+  for (std::size_t k = 0; k < np; ++k) {
+    spec[k] = suspension::coefficientSpec(names[k]);
+    if (!spec[k])
+      throw std::runtime_error("unknown coefficient " + names[k] + " (allowed: " + suspension::coefficientKeys() + ")");
+  }
+  auto toFit = [&](std::size_t k, double v) {
+    const suspension::CoefficientSpec& q = *spec[k];
+    if (q.logScale) return std::log(v);
+    if (q.bounded()) return std::log((v - q.lo) / (q.hi - v));
+    return v;
+  };
+  auto fromFit = [&](std::size_t k, double x) {
+    const suspension::CoefficientSpec& q = *spec[k];
+    if (q.logScale) return std::exp(x);
+    if (q.bounded()) return q.lo + (q.hi - q.lo) / (1.0 + std::exp(-x));
+    return x;
+  };
+  // d value / d fitted variable, for the errors
+  auto slope = [&](std::size_t k, double v) {
+    const suspension::CoefficientSpec& q = *spec[k];
+    if (q.logScale) return v;
+    if (q.bounded()) return (v - q.lo) * (q.hi - v) / (q.hi - q.lo);
+    return 1.0;
+  };
   NessSunCoefficients c = start;
   Eigen::VectorXd x(np);
   for (std::size_t k = 0; k < np; ++k) {
-    const double v = coefficientRef(c, names[k]);
-    if (logScale[k] && !(v > 0.0))
-      throw std::runtime_error("the starting value of " + names[k] + " must be > 0 to fit it");
-    x[k] = logScale[k] ? std::log(v) : v;
+    const double v = spec[k]->get(c);
+    const bool inside = spec[k]->logScale ? v > 0.0 : (!spec[k]->bounded() || (v > spec[k]->lo && v < spec[k]->hi));
+    if (!inside || !spec[k]->allows(v))
+      throw std::runtime_error("the starting value " + std::to_string(v) + " of " + names[k] + " must lie inside " +
+                               (spec[k]->logScale ? std::string("(0, inf)") : spec[k]->range()) + " to fit it");
+    x[k] = toFit(k, v);
   }
   auto apply = [&](const Eigen::VectorXd& v) {
     NessSunCoefficients t = start;
-    for (std::size_t k = 0; k < np; ++k) coefficientRef(t, names[k]) = logScale[k] ? std::exp(v[k]) : v[k];
+    for (std::size_t k = 0; k < np; ++k) spec[k]->ref(t) = fromFit(k, v[k]);
     return t;
   };
   auto jacobian = [&](const Eigen::VectorXd& v, const Eigen::VectorXd& r0) {
@@ -183,9 +219,9 @@ FitResult fitLaw(const std::vector<FlowPoint>& data, const NessSunCoefficients& 
   const Eigen::MatrixXd cov = (J.transpose() * J).ldlt().solve(Eigen::MatrixXd::Identity(np, np)) * s2;
   for (std::size_t k = 0; k < np; ++k) {
     const double e = std::sqrt(std::max(0.0, cov(k, k)));
-    const double v = logScale[k] ? std::exp(x[k]) : x[k];
+    const double v = fromFit(k, x[k]);
     res.values.push_back(v);
-    res.errors.push_back(logScale[k] ? v * e : e);  // d alpha = alpha d ln(alpha)
+    res.errors.push_back(slope(k, v) * e);  // e.g. d alpha = alpha d ln(alpha)
   }
   for (std::size_t k = 0; k < data.size(); ++k) {
     res.residualSigma.push_back(r[per * k]);  // (Split: the contact part)

@@ -5,6 +5,7 @@
 // numbers as JSON beside it.
 #pragma once
 
+#include <cctype>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -13,6 +14,7 @@
 
 #include "FoamText.hpp"
 #include "NessSunCoefficientsIO.hpp"
+#include "NessSunSchema.hpp"
 #include "Files.hpp"
 
 namespace demShear {
@@ -35,8 +37,7 @@ inline void writeCoefficients(const std::string& path, const suspension::NessSun
       j[key] = {{"value", v}, {"fitted", it != fitted.end()}};
       if (it != fitted.end()) j[key]["error"] = it->second;
     };
-    for (const auto& k : suspension::nessSunScalarKeys()) line(k.first, c.*(k.second));
-    for (const auto& k : suspension::stressRatioKeys()) line(k.first, c.stressRatio.*(k.second));
+    for (const suspension::CoefficientSpec& k : suspension::nessSunSchema()) line(k.key, k.get(c));
     o << "stressRatioLaw " << suspension::name(c.stressRatio.law) << ";\n";
   });
   j["stressRatioLaw"] = suspension::name(c.stressRatio.law);
@@ -44,8 +45,102 @@ inline void writeCoefficients(const std::string& path, const suspension::NessSun
   writeAtomically(path + ".json", [&](std::ostream& o) { o << j.dump(2) << "\n"; });
 }
 
+/// Read a coefficient file: "key value;" entries (// and /* */ comments),
+/// the keys of the schema and stressRatioLaw, each at most once; a key not
+/// given keeps its default (Table I). Refused, with file:line: key and what
+/// is allowed: an unknown key (a misspelling would silently keep the
+/// default), a value that is not one number (a missing ';' joins two
+/// entries), a value out of its range, NaN, a key given twice.
 inline suspension::NessSunCoefficients readCoefficients(const std::string& path) {
-  return suspension::coefficientsFromEntries(suspension::foamEntries(suspension::readText(path)));
+  const std::string text = suspension::readText(path);
+  // tokens with their lines; ';' is a token of its own
+  struct Token {
+    std::string text;
+    int line;
+  };
+  std::vector<Token> tokens;
+  int line = 1;
+  std::string cur;
+  int curLine = 1;
+  auto flush = [&] {
+    if (!cur.empty()) tokens.push_back({cur, curLine});
+    cur.clear();
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    if (ch == '/' && i + 1 < text.size() && text[i + 1] == '/') {
+      flush();
+      while (i < text.size() && text[i] != '\n') ++i;
+      ++line;
+      continue;
+    }
+    if (ch == '/' && i + 1 < text.size() && text[i + 1] == '*') {
+      flush();
+      for (i += 2; i + 1 < text.size() && !(text[i] == '*' && text[i + 1] == '/'); ++i)
+        if (text[i] == '\n') ++line;
+      ++i;
+      continue;
+    }
+    if (ch == '\n') {
+      flush();
+      ++line;
+      continue;
+    }
+    if (std::isspace(static_cast<unsigned char>(ch))) {
+      flush();
+      continue;
+    }
+    if (ch == ';') {
+      flush();
+      tokens.push_back({";", line});
+      continue;
+    }
+    if (cur.empty()) curLine = line;
+    cur += ch;
+  }
+  flush();
+
+  auto fail = [&](int at, const std::string& what) {
+    throw std::runtime_error(path + ":" + std::to_string(at) + ": " + what);
+  };
+  suspension::NessSunCoefficients c;
+  std::map<std::string, int> seen;
+  for (std::size_t k = 0; k < tokens.size();) {
+    const Token& key = tokens[k];
+    if (key.text == ";") fail(key.line, "a ';' without an entry");
+    std::vector<Token> value;
+    std::size_t j = k + 1;
+    for (; j < tokens.size() && tokens[j].text != ";"; ++j) value.push_back(tokens[j]);
+    if (j == tokens.size()) fail(key.line, key.text + ": no ';' after the entry");
+    k = j + 1;
+    if (seen.count(key.text))
+      fail(key.line, key.text + ": given twice (first at line " + std::to_string(seen[key.text]) + ")");
+    seen[key.text] = key.line;
+    if (value.size() != 1)
+      fail(key.line, key.text + ": expected one value and ';', got " + std::to_string(value.size()) +
+                         " values (a missing ';' joins two entries)");
+    const std::string& v = value[0].text;
+    if (key.text == "stressRatioLaw") {
+      if (!suspension::parseStressRatioLaw(v, c.stressRatio.law))
+        fail(key.line, "stressRatioLaw must be NessSun or Trulsson, got " + v);
+      continue;
+    }
+    const suspension::CoefficientSpec* spec = suspension::coefficientSpec(key.text);
+    if (!spec) fail(key.line, key.text + ": unknown key (allowed: " + suspension::coefficientKeys() + ", stressRatioLaw)");
+    double x;
+    try {
+      std::size_t used = 0;
+      x = std::stod(v, &used);
+      if (used != v.size()) throw std::invalid_argument("trailing");
+    } catch (const std::exception&) {
+      fail(key.line, key.text + " must be a number, got " + v);
+    }
+    if (!spec->allows(x)) fail(key.line, key.text + " = " + v + " is out of range: allowed " + key.text + " in " + spec->range());
+    spec->ref(c) = x;
+  }
+  const std::string rel = suspension::coefficientRelations(c);
+  if (!rel.empty()) fail(seen.count("muT2") ? seen["muT2"] : 1, rel);
+  return c;
 }
 
 }  // namespace demShear

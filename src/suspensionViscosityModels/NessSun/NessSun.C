@@ -11,6 +11,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "NessSun.H"
+#include "NessSunSchema.hpp"
 #include "addToRunTimeSelectionTable.H"
 #include "surfaceFields.H"
 
@@ -52,21 +53,22 @@ void Foam::viscosityModels::NessSun::readModelCoeffs()
     m.kn = readCoeff("kn", dimMass/sqr(dimTime), 0, VGREAT, true, false);
     m.etaF = m.rho*nuFluid_;
 
-    c.phiC = readCoeff("phiC", dimless, 0, 1, true, true, c.phiC);
-
-    // Prefactors are non-negative; exponents any real number
-    c.alphaHardC = readCoeff("alphaHardC", dimless, 0, VGREAT, false, false, c.alphaHardC);
-    c.alphaQS = readCoeff("alphaQS", dimless, 0, VGREAT, false, false, c.alphaQS);
-    c.alphaSoftC = readCoeff("alphaSoftC", dimless, 0, VGREAT, false, false, c.alphaSoftC);
-    c.alphaHardF = readCoeff("alphaHardF", dimless, 0, VGREAT, false, false, c.alphaHardF);
-    c.alphaSoftF = readCoeff("alphaSoftF", dimless, 0, VGREAT, false, false, c.alphaSoftF);
-    c.betaHardC = readCoeff("betaHardC", dimless, -VGREAT, VGREAT, false, false, c.betaHardC);
-    c.betaQS = readCoeff("betaQS", dimless, -VGREAT, VGREAT, false, false, c.betaQS);
-    c.betaSoftC = readCoeff("betaSoftC", dimless, -VGREAT, VGREAT, false, false, c.betaSoftC);
-    c.betaHardF = readCoeff("betaHardF", dimless, -VGREAT, VGREAT, false, false, c.betaHardF);
-    c.betaSoftF = readCoeff("betaSoftF", dimless, -VGREAT, VGREAT, false, false, c.betaSoftF);
+    // Every coefficient of the law by its keyword, range and default, from
+    // the one table of src/rheology/NessSunSchema.hpp
+    for (const suspension::CoefficientSpec& k : suspension::nessSunSchema())
+    {
+        const bool loInf = std::isinf(k.lo), hiInf = std::isinf(k.hi);
+        k.ref(c) = readCoeff
+        (
+            k.key, dimless,
+            loInf ? -VGREAT : k.lo, hiInf ? VGREAT : k.hi,
+            !loInf && k.loOpen, !hiInf && k.hiOpen,
+            k.get(c)
+        );
+    }
 
     suspension::StressRatioParams& sr = c.stressRatio;
+    noteKeyword("stressRatioLaw");
     const word lawName
     (
         coeffs_.getOrDefault<word>("stressRatioLaw", "NessSun")
@@ -79,13 +81,12 @@ void Foam::viscosityModels::NessSun::readModelCoeffs()
             << "    Allowed: NessSun (eq. 9, default), Trulsson" << nl
             << exit(FatalIOError);
     }
-    sr.alphaK = readCoeff("alphaK", dimless, 0, VGREAT, false, false, sr.alphaK);
-    sr.mu0 = readCoeff("mu0", dimless, 0, VGREAT, false, false, sr.mu0);
-    sr.mu1 = readCoeff("mu1", dimless, 0, VGREAT, false, false, sr.mu1);
-    sr.mu2 = readCoeff("mu2", dimless, 0, VGREAT, false, false, sr.mu2);
-    sr.muT1 = readCoeff("muT1", dimless, 0, VGREAT, false, false, sr.muT1);
-    sr.muT2 = readCoeff("muT2", dimless, sr.muT1, VGREAT, false, false, sr.muT2);
-    sr.KT0 = readCoeff("KT0", dimless, 0, VGREAT, true, false, sr.KT0);
+    const std::string relation = suspension::coefficientRelations(c);
+    if (!relation.empty())
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << relation << " in " << coeffs_.name() << exit(FatalIOError);
+    }
 
     law_.set(c, m);
 

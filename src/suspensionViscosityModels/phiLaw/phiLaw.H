@@ -105,6 +105,7 @@ class phiLaw
             };
             law_.read(get);
 
+            noteKeyword("aboveMaxPacking");
             const word mode
             (
                 coeffs_.getOrDefault<word>("aboveMaxPacking", "error")

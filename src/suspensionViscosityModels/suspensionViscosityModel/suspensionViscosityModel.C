@@ -37,6 +37,7 @@ Foam::scalar Foam::viscosityModels::suspensionViscosityModel::readCoeff
     const scalar* deflt
 ) const
 {
+    keywords_.insert(key);
     const entry* ePtr = coeffs_.findEntry(key, keyType::LITERAL);
 
     if (!ePtr)
@@ -246,6 +247,9 @@ bool Foam::viscosityModels::suspensionViscosityModel::read
     }
     coeffs_ = viscosityProperties.subDict(coeffsName);
 
+    keywords_.clear();
+    noteKeyword("phiField");
+    noteKeyword("writeFields");
     phiFieldName_ = coeffs_.getOrDefault<word>("phiField", "alpha.particles");
     if (phiFieldName_ == "phi")
     {
@@ -264,6 +268,26 @@ bool Foam::viscosityModels::suspensionViscosityModel::read
     writeFields_ = coeffs_.getOrDefault<Switch>("writeFields", false);
 
     readModelCoeffs();
+
+    // A misspelt optional keyword (phiCC, nuMaxx) would silently leave its
+    // default: every entry must be one the model read. Entries of an
+    // #include'd file are the dictionary's own and count alike.
+    for (const entry& e : coeffs_)
+    {
+        if (!keywords_.found(e.keyword()))
+        {
+            string allowed;
+            for (const word& k : keywords_.sortedToc())
+            {
+                allowed += (allowed.empty() ? "" : " ") + k;
+            }
+            FatalIOErrorInFunction(coeffs_)
+                << "Unknown keyword '" << e.keyword() << "' in dictionary "
+                << coeffs_.name() << " (line " << e.startLineNumber()
+                << "). Allowed for " << type() << ": " << allowed.c_str() << nl
+                << exit(FatalIOError);
+        }
+    }
 
     return true;
 }

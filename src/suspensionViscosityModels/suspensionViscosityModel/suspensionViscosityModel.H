@@ -100,6 +100,9 @@ protected:
         //- The viscosity field
         volScalarField nu_;
 
+        //- The keywords of coeffs_ the model reads (readCoeff, noteKeyword)
+        mutable wordHashSet keywords_;
+
 
     // Protected Member Functions
 
@@ -131,6 +134,13 @@ protected:
         ) const
         {
             return readCoeff(key, dims, lo, hi, loOpen, hiOpen, &deflt);
+        }
+
+        //- Count a keyword of coeffs_ as this model's (readCoeff does it
+        //- for the keywords it reads); read() refuses any other
+        void noteKeyword(const word& key) const
+        {
+            keywords_.insert(key);
         }
 
         //- The solid fraction field: looked up, or read and registered

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "NessSunSchema.hpp"
 #include "analysis/Fit.hpp"
 
 using namespace demShear;
@@ -58,4 +59,38 @@ TEST(Fit, SplitResidualsRecoverTheFluidAndContactPrefactors) {
 TEST(Fit, UnknownCoefficientIsNamed) {
   suspension::NessSunCoefficients c;
   EXPECT_THROW(coefficientRef(c, "alphaHard"), std::runtime_error);
+}
+
+// A fitted coefficient stays in its range: phiC is fitted through a logit,
+// so data whose best phiC would lie outside (0, 1) cannot drag it there, and
+// the start must lie inside
+TEST(Fit, FittedCoefficientsStayInTheirRange) {
+  suspension::NessSunCoefficients truth;
+  truth.phiC = 0.58;
+  const auto data = synthetic(truth);
+  suspension::NessSunCoefficients start;
+  start.phiC = 0.95;  // far off, inside (0, 1)
+  const FitResult r = fitLaw(data, start, {"phiC"});
+  EXPECT_GT(r.coeffs.phiC, 0.0);
+  EXPECT_LT(r.coeffs.phiC, 1.0);
+  EXPECT_NEAR(r.coeffs.phiC, 0.58, 1e-6);
+  start.phiC = 1.0;
+  EXPECT_THROW(fitLaw(data, start, {"phiC"}), std::runtime_error);
+}
+
+TEST(Fit, ACoefficientNamedTwiceIsRefused) {
+  const auto data = synthetic(suspension::NessSunCoefficients{});
+  try {
+    fitLaw(data, suspension::NessSunCoefficients{}, {"phiC", "phiC"});
+    FAIL() << "--fit phiC,phiC was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("--fit names phiC twice"), std::string::npos) << e.what();
+  }
+}
+
+// every coefficient of the schema can be fitted, the Trulsson ones included
+TEST(Fit, EverySchemaCoefficientIsFittable) {
+  suspension::NessSunCoefficients c;
+  for (const char* k : {"muT1", "muT2", "KT0", "phiC", "alphaK"}) EXPECT_NO_THROW(coefficientRef(c, k)) << k;
+  EXPECT_EQ(fittableCoefficients().size(), suspension::nessSunSchema().size());
 }

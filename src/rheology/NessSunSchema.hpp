@@ -1,0 +1,123 @@
+// The Ness & Sun law's coefficients, each declared once: its keyword (the
+// NessSunCoeffs keyword of the OpenFOAM model, the key of demShear's
+// coefficient files), where it lives in NessSunCoefficients (whose member
+// initialisers are the defaults, Table I), its allowed range, whether a fit
+// varies it on a log scale, and its meaning. Every reader and writer of the
+// coefficients uses this table: the OpenFOAM model, demShear fit, verify and
+// curve, the coefficient files, the tests (one of which checks NessSun.H's
+// table against it). All coefficients are dimensionless.
+#ifndef SUSPENSION_RHEOLOGY_NESS_SUN_SCHEMA_HPP
+#define SUSPENSION_RHEOLOGY_NESS_SUN_SCHEMA_HPP
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "NessSunLaw.hpp"
+
+namespace suspension {
+
+struct CoefficientSpec {
+  const char* key;
+  double& (*ref)(NessSunCoefficients&);  ///< the member it sets
+  double lo, hi;                         ///< allowed range (hi = HUGE_VAL: unbounded)
+  bool loOpen, hiOpen;                   ///< open ends: lo < v rather than lo <= v
+  bool logScale;                         ///< fitted as ln(v) (a positive prefactor)
+  const char* help;
+
+  double get(const NessSunCoefficients& c) const { return ref(const_cast<NessSunCoefficients&>(c)); }
+  double defaultValue() const {
+    NessSunCoefficients c;
+    return ref(c);
+  }
+  bool allows(double v) const {
+    if (!std::isfinite(v)) return false;
+    return (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
+  }
+  /// "(0, 1)", "[0, inf)", ...
+  std::string range() const {
+    std::ostringstream s;
+    s << (loOpen ? "(" : "[");
+    if (std::isinf(lo)) s << "-inf"; else s << lo;
+    s << ", ";
+    if (std::isinf(hi)) s << "inf"; else s << hi;
+    s << (hiOpen || std::isinf(hi) ? ")" : "]");
+    return s.str();
+  }
+  bool bounded() const { return !std::isinf(lo) && !std::isinf(hi); }
+};
+
+/// Every coefficient, in the order of Table I, then phiC, then mu(K)'s
+inline const std::vector<CoefficientSpec>& nessSunSchema() {
+  using C = NessSunCoefficients;
+  const double inf = HUGE_VAL;
+  static const std::vector<CoefficientSpec> schema = {
+      {"alphaHardC", [](C& c) -> double& { return c.alphaHardC; }, 0, inf, false, true, true,
+       "hard branch, contact prefactor (eq. 6a)"},
+      {"alphaQS", [](C& c) -> double& { return c.alphaQS; }, 0, inf, false, true, true,
+       "quasistatic prefactor (eq. 6b)"},
+      {"alphaSoftC", [](C& c) -> double& { return c.alphaSoftC; }, 0, inf, false, true, true,
+       "soft branch, contact prefactor (eq. 6c)"},
+      {"alphaHardF", [](C& c) -> double& { return c.alphaHardF; }, 0, inf, false, true, true,
+       "hard branch, fluid prefactor (eq. 6a)"},
+      {"alphaSoftF", [](C& c) -> double& { return c.alphaSoftF; }, 0, inf, false, true, true,
+       "soft branch, fluid prefactor (eq. 6c)"},
+      {"betaHardC", [](C& c) -> double& { return c.betaHardC; }, -inf, inf, true, true, false,
+       "exponent of |phi - phiC|, hard contact"},
+      {"betaQS", [](C& c) -> double& { return c.betaQS; }, -inf, inf, true, true, false,
+       "exponent of |phi - phiC|, quasistatic"},
+      {"betaSoftC", [](C& c) -> double& { return c.betaSoftC; }, -inf, inf, true, true, false,
+       "exponent of |phi - phiC|, soft contact"},
+      {"betaHardF", [](C& c) -> double& { return c.betaHardF; }, -inf, inf, true, true, false,
+       "exponent of |phi - phiC|, hard fluid"},
+      {"betaSoftF", [](C& c) -> double& { return c.betaSoftF; }, -inf, inf, true, true, false,
+       "exponent of |phi - phiC|, soft fluid"},
+      {"phiC", [](C& c) -> double& { return c.phiC; }, 0, 1, true, true, false,
+       "critical (jamming) solid fraction"},
+      {"alphaK", [](C& c) -> double& { return c.stressRatio.alphaK; }, 0, inf, false, true, true,
+       "weight of I_I^2 in K = I_V + alphaK I_I^2"},
+      {"mu0", [](C& c) -> double& { return c.stressRatio.mu0; }, 0, inf, false, true, true,
+       "eq. 9: mu at K = 0"},
+      {"mu1", [](C& c) -> double& { return c.stressRatio.mu1; }, 0, inf, false, true, true,
+       "eq. 9: coefficient of K^(1/2)"},
+      {"mu2", [](C& c) -> double& { return c.stressRatio.mu2; }, 0, inf, false, true, true,
+       "eq. 9: coefficient of K"},
+      {"muT1", [](C& c) -> double& { return c.stressRatio.muT1; }, 0, inf, false, true, true,
+       "Trulsson et al.: mu at K = 0"},
+      {"muT2", [](C& c) -> double& { return c.stressRatio.muT2; }, 0, inf, false, true, true,
+       "Trulsson et al.: mu as K -> infinity (at least muT1)"},
+      {"KT0", [](C& c) -> double& { return c.stressRatio.KT0; }, 0, inf, true, true, true,
+       "Trulsson et al.: K scale"},
+  };
+  return schema;
+}
+
+/// The spec of `key`, or nullptr
+inline const CoefficientSpec* coefficientSpec(const std::string& key) {
+  for (const CoefficientSpec& s : nessSunSchema())
+    if (key == s.key) return &s;
+  return nullptr;
+}
+
+/// The keys, comma separated (for messages)
+inline std::string coefficientKeys() {
+  std::string all;
+  for (const CoefficientSpec& s : nessSunSchema()) all += (all.empty() ? "" : ", ") + std::string(s.key);
+  return all;
+}
+
+/// Rules between coefficients: "" when they hold, else what is wrong
+inline std::string coefficientRelations(const NessSunCoefficients& c) {
+  if (c.stressRatio.muT2 < c.stressRatio.muT1) {
+    std::ostringstream s;
+    s << "muT2 = " << c.stressRatio.muT2 << " is below muT1 = " << c.stressRatio.muT1
+      << ": Trulsson's mu rises from muT1 to muT2";
+    return s.str();
+  }
+  return "";
+}
+
+}  // namespace suspension
+
+#endif
