@@ -273,10 +273,6 @@ class NessSunLaw {
   double pressure(double phi, double gammaDot) const noexcept {
     return state(phi, gammaDot).PHat * stress_;
   }
-  /// d sigma_xy / d gammaDot [Pa s].
-  double dShearStress(double phi, double gammaDot) const noexcept {
-    return state(phi, gammaDot).dSigmaHat * stress_ * t0_;
-  }
   /// Yield stress [Pa]: sigma_xy at gammaDot -> 0 (zero below phiC).
   double yieldStress(double phi) const noexcept { return shearStress(phi, 0.0); }
 

@@ -1,4 +1,7 @@
-# one test file per source file, in the folders of src/demShear
+# the test files mirror the folders of src/demShear, one per source file that
+# holds logic of its own (CellGrid and Initialise are tested through their
+# users: NeighbourListTest's brute-force pair search, CorrelationTest's cell
+# search, and every whole run)
 add_executable(demShearTests
   state/BoxTest.cpp state/NeighbourListTest.cpp
   physics/PairForcesTest.cpp physics/ForceFieldThreadsTest.cpp

@@ -112,7 +112,15 @@ TEST(Simulation, RestartFromAnotherConfigurationIsRefused) {
   RunConfig other = b;
   other.phi = 0.5;
   Simulation s(other);
-  EXPECT_THROW(s.restart(b.output + "/checkpoint.bin"), ConfigError);
+  // refused for its settings (a missing file throws a ConfigError too)
+  try {
+    s.restart(b.output + "/checkpoint.bin");
+    FAIL() << "a checkpoint of phi 0.55 was taken for phi 0.5";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("was written by a run with other settings"), std::string::npos) << what;
+    EXPECT_NE(what.find("phi=0.55"), std::string::npos) << what;
+  }
 }
 
 #ifdef _OPENMP
