@@ -302,7 +302,7 @@ void Simulation::writeResults() const {
   j["tangentialLubrication"] = cfg_.tangentialLubrication;
   j["lubricationTorque"] = cfg_.lubricationTorque;
   j["preset"] = cfg_.preset;
-  j["settings"] = cfg_.fingerprint();  // what a sweep compares before it reuses this point
+  j["settings"] = cfg_.resultsFingerprint();  // what a sweep compares before it reuses this point
   j["lengthUnit"] = "small-particle diameter d";
   j["strain"] = box_.strain;
   j["timeStep"] = integ_.dt;

@@ -118,7 +118,7 @@ bool finishedWithTheseSettings(const std::string& dir, const RunConfig& c) {
     std::fprintf(stderr, "sweep: %s is not readable JSON (%s): the point runs again\n", path.c_str(), e.what());
     return false;
   }
-  const std::string now = c.fingerprint();
+  const std::string now = c.resultsFingerprint();
   const std::string then = j.contains("settings") && j["settings"].is_string() ? j["settings"].get<std::string>() : "";
   if (then == now) return true;
   // name the settings that differ (the fingerprint is "key=value key=value ...")

@@ -154,33 +154,28 @@ int main(int argc, char** argv) {
       "stiffness kn are 1."};
   app.require_subcommand(1);
 
-  RunConfig cfg;
   std::string configFile, restartFile;
   bool noLub = false, quiet = false;
 
   CLI::App* run = app.add_subcommand("run", "run one state point, write DIR/summary.json and time series");
-  run->add_option("--config", configFile, "TOML settings ([system] [flow] [contact] [lubrication] [run]); flags override it");
-  CLI::Option* oPhi = run->add_option("--phi", cfg.phi, "solid volume fraction (default 0.56)");
-  CLI::Option* oG = run->add_option("--gamma-dot-hat", cfg.gammaDotHat, "shear rate gammaDot sqrt(rho d^3/kn) (default 1e-3)");
-  CLI::Option* oE = run->add_option("--eta-hat", cfg.etaHat, "fluid viscosity etaF/sqrt(kn rho d) (default 2.15e-3)");
-  CLI::Option* oN = run->add_option("--particles", cfg.particles, "number of spheres (default 2000)");
-  CLI::Option* oS = run->add_option("--strain", cfg.strain, "total strain (default 5)");
-  CLI::Option* oSeed = run->add_option("--seed", cfg.seed, "seed of the initial state (default 1)");
-  CLI::Option* oT = run->add_option("--threads", cfg.threads, "OpenMP threads, 0 = all (default 0)");
-  CLI::Option* oF = run->add_option("--friction", cfg.friction, "Coulomb friction mu_p (default 1)");
-  CLI::Option* oTr = run->add_option("--transient-strain", cfg.transientStrain, "strain left out of the averages (default 1)");
-  CLI::Option* oO = run->add_option("--output", cfg.output, "output folder (default demShear-run)");
-  CLI::Option* oNL = run->add_option("--normal-lubrication", cfg.normalLubrication,
-                                     "eq. 1a as pairwise exact \"implicit\" dampers (default; allows a 10x larger dt) or \"explicit\" forces")
-                         ->check(CLI::IsMember({"implicit", "explicit"}));
-  CLI::Option* oTL = run->add_option("--tangential-lubrication", cfg.tangentialLubrication,
-                                     "eq. 1b on the surfaces' \"surface\" sliding velocity (default), the \"centres\"' relative velocity, or \"none\"")
-                         ->check(CLI::IsMember({"surface", "centres", "none"}));
-  CLI::Option* oLT = run->add_option("--lubrication-torque", cfg.lubricationTorque,
-                                     "true: the tangential lubrication force turns both spheres (-a n x F_t, default); false: it moves the centres only");
-  std::string presetHelp = "a named model that sets the options above:";
-  for (const Preset& m : presets()) presetHelp += std::string(" \"") + m.name + "\": " + m.description + ".";
-  CLI::Option* oPre = run->add_option("--preset", cfg.preset, presetHelp);
+  run->add_option("--config", configFile, "TOML settings ([system] [flow] [contact] [lubrication] [model] [run]); flags override it");
+  // one option per setting with a flag (io/Config.cpp's settings()), as
+  // text: parsed, checked and recorded as the value's source after parsing
+  const RunConfig defaults;
+  std::map<std::string, std::string> flagText;
+  std::vector<std::pair<CLI::Option*, const Setting*>> settingOptions;
+  for (const Setting& k : settings()) {
+    if (!k.flag) continue;
+    const std::string dflt = k.value(defaults, 6);
+    std::string help = std::string(k.help) + " (default " + (dflt.empty() ? "none" : dflt) + "; [" + k.table + "] " +
+                       k.key + ")";
+    if (std::string(k.name) == "preset")
+      for (const Preset& m : presets()) help += std::string("; \"") + m.name + "\": " + m.description;
+    CLI::Option* o = run->add_option(k.flag, flagText[k.name], help)
+                         ->type_name(k.real ? "X" : k.integer ? "N" : k.boolean ? "true|false" : "TEXT");
+    if (!k.choices.empty()) o->check(CLI::IsMember(k.choices));
+    settingOptions.emplace_back(o, &k);
+  }
   run->add_flag("--no-lubrication", noLub, "dry granular run (no lubrication forces)");
   run->add_option("--restart", restartFile, "continue from DIR/checkpoint.bin of an interrupted run");
   run->add_flag("--quiet", quiet, "no progress line");
@@ -242,27 +237,11 @@ int main(int argc, char** argv) {
       }
       // flags override the file
       RunConfig merged = file;
-      auto take = [&](CLI::Option* o, auto& dst, const auto& src, const char* key, const char* flag) {
+      for (const auto& [o, k] : settingOptions)
         if (o->count()) {
-          dst = src;
-          merged.source[key] = flag;
+          k->set(merged, flagText[k->name], k->flag);
+          merged.source[k->name] = k->flag;
         }
-      };
-      take(oPhi, merged.phi, cfg.phi, "phi", "--phi");
-      take(oG, merged.gammaDotHat, cfg.gammaDotHat, "gammaDotHat", "--gamma-dot-hat");
-      take(oE, merged.etaHat, cfg.etaHat, "etaHat", "--eta-hat");
-      take(oN, merged.particles, cfg.particles, "particles", "--particles");
-      take(oS, merged.strain, cfg.strain, "strain", "--strain");
-      take(oSeed, merged.seed, cfg.seed, "seed", "--seed");
-      take(oT, merged.threads, cfg.threads, "threads", "--threads");
-      take(oF, merged.friction, cfg.friction, "friction", "--friction");
-      take(oTr, merged.transientStrain, cfg.transientStrain, "transientStrain", "--transient-strain");
-      take(oO, merged.output, cfg.output, "output", "--output");
-      take(oNL, merged.normalLubrication, cfg.normalLubrication, "normalLubrication", "--normal-lubrication");
-      take(oTL, merged.tangentialLubrication, cfg.tangentialLubrication, "tangentialLubrication",
-           "--tangential-lubrication");
-      take(oLT, merged.lubricationTorque, cfg.lubricationTorque, "lubricationTorque", "--lubrication-torque");
-      take(oPre, merged.preset, cfg.preset, "preset", "--preset");
       merged.applyPreset();
       if (noLub) merged.lubrication = false;
 

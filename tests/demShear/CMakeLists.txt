@@ -9,6 +9,7 @@ add_executable(demShearTests
   io/CoefficientsFileTest.cpp io/ConfigTest.cpp
   SimulationTest.cpp SweepTest.cpp)
 target_include_directories(demShearTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(demShearTests PRIVATE SVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(demShearTests PRIVATE demShearCore GTest::gtest_main)
 # ctest runs tests side by side: one OpenMP thread each unless a test sets more
 gtest_discover_tests(demShearTests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
@@ -37,6 +38,8 @@ bad_run(overAnInterruptedRun "interrupted/checkpoint.bin holds an interrupted ru
 bad_run(overAFinishedRun "finished/summary.json holds a finished run: choose another --output, or replace it with --overwrite" --output ${CMAKE_CURRENT_SOURCE_DIR}/inputs/finished --particles 50 --strain 0.01 --transient-strain 0)
 add_test(NAME demShear.badInput.duplicateSweepPoint
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "duplicatePhi.toml:2: sweep.phi: 0.5 is listed twice" ${ds} sweep ${CMAKE_CURRENT_SOURCE_DIR}/inputs/duplicatePhi.toml)
+bad_run(notANumber "--phi must be a number, got 0.5x" --phi 0.5x)
+bad_run(notABoolean "--lubrication-torque must be true or false, got maybe" --lubrication-torque maybe)
 bad_run(notACheckpoint "--restart .*: not a demShear checkpoint" --restart ${CMAKE_CURRENT_SOURCE_DIR}/inputs/bad.toml)
 
 # Sweeps across MPI ranks: the same table as without MPI

@@ -29,41 +29,6 @@ void RunConfig::readToml(const std::string& path, const std::vector<std::string>
     throw ConfigError(s.str());
   }
 
-  // every known key: its table, type and member
-  struct Key {
-    const char* table;
-    const char* key;
-    char kind;  // d: double, i: integer, b: bool, s: string
-    void* member;
-    const char* name = nullptr;  ///< its name in `source` and in messages, if not the key
-  };
-  const Key keys[] = {
-      {"system", "phi", 'd', &phi},
-      {"system", "particles", 'i', &particles},
-      {"system", "sizeRatio", 'd', &sizeRatio},
-      {"system", "seed", 'i', &seed},
-      {"flow", "gammaDotHat", 'd', &gammaDotHat},
-      {"flow", "etaHat", 'd', &etaHat},
-      {"contact", "friction", 'd', &friction},
-      {"contact", "ktOverKn", 'd', &ktOverKn},
-      {"lubrication", "enabled", 'b', &lubrication, "lubrication"},
-      {"lubrication", "hInner", 'd', &hInner},
-      {"lubrication", "hOuter", 'd', &hOuter},
-      {"lubrication", "normal", 's', &normalLubrication, "normalLubrication"},
-      {"lubrication", "tangential", 's', &tangentialLubrication, "tangentialLubrication"},
-      {"lubrication", "torque", 'b', &lubricationTorque, "lubricationTorque"},
-      {"model", "preset", 's', &preset},
-      {"run", "strain", 'd', &strain},
-      {"run", "transientStrain", 'd', &transientStrain},
-      {"run", "dtSafety", 'd', &dtSafety},
-      {"run", "sampleStrain", 'd', &sampleStrain},
-      {"run", "checkpointStrain", 'd', &checkpointStrain},
-      {"run", "snapshotStrain", 'd', &snapshotStrain},
-      {"run", "correlationDisplacement", 'd', &correlationDisplacement},
-      {"run", "threads", 'i', &threads},
-      {"run", "output", 's', &output},
-  };
-
   for (const auto& [tname, tnode] : t) {
     const std::string table(tname.str());
     bool other = false;
@@ -71,47 +36,39 @@ void RunConfig::readToml(const std::string& path, const std::vector<std::string>
     if (other) continue;
     const toml::table* sub = tnode.as_table();
     bool knownTable = false;
-    for (const Key& k : keys) knownTable = knownTable || table == k.table;
+    for (const Setting& k : settings()) knownTable = knownTable || table == k.table;
     if (!sub || !knownTable)
       throw ConfigError(where(tnode, path, table) +
                         ": unknown table (allowed: [system], [flow], [contact], [lubrication], [model], [run])");
     for (const auto& [kname, node] : *sub) {
       const std::string key(kname.str());
-      const Key* found = nullptr;
+      const Setting* found = nullptr;
       std::string allowed;
-      for (const Key& k : keys) {
+      for (const Setting& k : settings()) {
         if (table != k.table) continue;
         allowed += std::string(allowed.empty() ? "" : ", ") + k.key;
         if (key == k.key) found = &k;
       }
       const std::string full = table + "." + key;
       if (!found) throw ConfigError(where(node, path, full) + ": unknown key (allowed in [" + table + "]: " + allowed + ")");
-      switch (found->kind) {
-        case 'd': {
-          auto v = node.value<double>();
-          if (!v) throw ConfigError(where(node, path, full) + ": must be a number");
-          *static_cast<double*>(found->member) = *v;
-          break;
-        }
-        case 'i': {
-          auto v = node.value<std::int64_t>();
-          if (!v || !node.is_integer()) throw ConfigError(where(node, path, full) + ": must be an integer");
-          *static_cast<std::int64_t*>(found->member) = *v;
-          break;
-        }
-        case 'b': {
-          auto v = node.value<bool>();
-          if (!v) throw ConfigError(where(node, path, full) + ": must be true or false");
-          *static_cast<bool*>(found->member) = *v;
-          break;
-        }
-        default: {
-          auto v = node.value<std::string>();
-          if (!v) throw ConfigError(where(node, path, full) + ": must be a string");
-          *static_cast<std::string*>(found->member) = *v;
-        }
+      if (found->real) {
+        auto v = node.value<double>();
+        if (!v) throw ConfigError(where(node, path, full) + ": must be a number");
+        this->*(found->real) = *v;
+      } else if (found->integer) {
+        auto v = node.value<std::int64_t>();
+        if (!v || !node.is_integer()) throw ConfigError(where(node, path, full) + ": must be an integer");
+        this->*(found->integer) = *v;
+      } else if (found->boolean) {
+        auto v = node.value<bool>();
+        if (!v) throw ConfigError(where(node, path, full) + ": must be true or false");
+        this->*(found->boolean) = *v;
+      } else {
+        auto v = node.value<std::string>();
+        if (!v) throw ConfigError(where(node, path, full) + ": must be a string");
+        this->*(found->text) = *v;
       }
-      source[found->name ? found->name : key] = where(node, path, full);
+      source[found->name] = where(node, path, full);
     }
   }
 }
@@ -146,12 +103,19 @@ void RunConfig::validate() const {
   check(strain > 0.0, "strain", "--strain", "must be > 0", strain);
   check(transientStrain >= 0.0 && transientStrain < strain, "transientStrain", "transientStrain",
         "must lie in [0, strain)", transientStrain);
-  if (normalLubrication != "implicit" && normalLubrication != "explicit")
-    throw ConfigError(src("normalLubrication", "--normal-lubrication") +
-                      " must be \"implicit\" or \"explicit\", got \"" + normalLubrication + "\"");
-  if (tangentialLubrication != "surface" && tangentialLubrication != "centres" && tangentialLubrication != "none")
-    throw ConfigError(src("tangentialLubrication", "--tangential-lubrication") +
-                      " must be \"surface\", \"centres\" or \"none\", got \"" + tangentialLubrication + "\"");
+  for (const Setting& k : settings()) {  // the text settings' choices
+    if (!k.text || k.choices.empty()) continue;
+    const std::string& v = this->*(k.text);
+    bool ok = false;
+    std::string list;
+    for (std::size_t c = 0; c < k.choices.size(); ++c) {
+      ok = ok || v == k.choices[c];
+      list += (c == 0 ? "" : c + 1 == k.choices.size() ? " or " : ", ") + ("\"" + k.choices[c] + "\"");
+    }
+    if (!ok)
+      throw ConfigError(src(k.name, k.flag ? k.flag : std::string(k.table) + "." + k.key) + " must be " + list +
+                        ", got \"" + v + "\"");
+  }
   if (!preset.empty()) {
     bool known = false;
     std::string names;
@@ -170,17 +134,129 @@ void RunConfig::validate() const {
   check(threads >= 0, "threads", "--threads", "must be >= 0", double(threads));
 }
 
-std::string RunConfig::fingerprint() const {
+std::string Setting::value(const RunConfig& c, int digits) const {
   std::ostringstream s;
-  s.precision(17);
-  s << "phi=" << phi << " particles=" << particles << " sizeRatio=" << sizeRatio << " seed=" << seed
-    << " gammaDotHat=" << gammaDotHat << " etaHat=" << etaHat << " friction=" << friction
-    << " ktOverKn=" << ktOverKn << " lubrication=" << lubrication << " hInner=" << hInner
-    << " hOuter=" << hOuter << " normalLubrication=" << normalLubrication
-    << " tangentialLubrication=" << tangentialLubrication << " lubricationTorque=" << lubricationTorque
-    << " preset=" << preset << " dtSafety=" << dtSafety << " sampleStrain=" << sampleStrain
-    << " checkpointStrain=" << checkpointStrain << " correlationDisplacement=" << correlationDisplacement;
+  s.precision(digits);
+  if (real) s << c.*real;
+  else if (integer) s << c.*integer;
+  else if (boolean) s << (c.*boolean ? "true" : "false");
+  else s << c.*text;
   return s.str();
+}
+
+void Setting::set(RunConfig& c, const std::string& t, const std::string& where) const {
+  try {
+    std::size_t used = 0;
+    if (real) {
+      const double v = std::stod(t, &used);
+      if (used != t.size()) throw std::invalid_argument("trailing");
+      c.*real = v;
+    } else if (integer) {
+      const long long v = std::stoll(t, &used);
+      if (used != t.size()) throw std::invalid_argument("trailing");
+      c.*integer = v;
+    } else if (boolean) {
+      if (t == "true" || t == "1" || t == "yes" || t == "on") c.*boolean = true;
+      else if (t == "false" || t == "0" || t == "no" || t == "off") c.*boolean = false;
+      else throw std::invalid_argument("not a boolean");
+    } else {
+      c.*text = t;
+    }
+  } catch (const std::exception&) {
+    throw ConfigError(where + " must be " +
+                      (real ? "a number" : integer ? "an integer" : "true or false") + ", got " + t);
+  }
+}
+
+const std::vector<Setting>& settings() {
+  using R = RunConfig;
+  auto d = [](const char* table, const char* key, const char* name, const char* flag, double R::*m,
+              const char* help, bool restart = true, bool results = true) {
+    Setting s{table, key, name, flag};
+    s.real = m;
+    s.help = help;
+    s.restart = restart;
+    s.results = results;
+    return s;
+  };
+  auto i = [](const char* table, const char* key, const char* name, const char* flag, std::int64_t R::*m,
+              const char* help, bool restart = true, bool results = true) {
+    Setting s{table, key, name, flag};
+    s.integer = m;
+    s.help = help;
+    s.restart = restart;
+    s.results = results;
+    return s;
+  };
+  auto b = [](const char* table, const char* key, const char* name, const char* flag, bool R::*m,
+              const char* help) {
+    Setting s{table, key, name, flag};
+    s.boolean = m;
+    s.help = help;
+    return s;
+  };
+  auto t = [](const char* table, const char* key, const char* name, const char* flag, std::string R::*m,
+              const char* help, std::vector<std::string> choices, bool restart = true, bool results = true) {
+    Setting s{table, key, name, flag};
+    s.text = m;
+    s.help = help;
+    s.choices = std::move(choices);
+    s.restart = restart;
+    s.results = results;
+    return s;
+  };
+  static const std::vector<Setting> all = {
+      d("system", "phi", "phi", "--phi", &R::phi, "solid volume fraction"),
+      i("system", "particles", "particles", "--particles", &R::particles, "number of spheres"),
+      d("system", "sizeRatio", "sizeRatio", nullptr, &R::sizeRatio, "large/small diameter (equal volumes of each)"),
+      i("system", "seed", "seed", "--seed", &R::seed, "seed of the initial state"),
+      d("flow", "gammaDotHat", "gammaDotHat", "--gamma-dot-hat", &R::gammaDotHat,
+        "shear rate gammaDot sqrt(rho d^3/kn)"),
+      d("flow", "etaHat", "etaHat", "--eta-hat", &R::etaHat, "fluid viscosity etaF/sqrt(kn rho d)"),
+      d("contact", "friction", "friction", "--friction", &R::friction, "Coulomb friction mu_p"),
+      d("contact", "ktOverKn", "ktOverKn", nullptr, &R::ktOverKn, "tangential/normal contact stiffness"),
+      b("lubrication", "enabled", "lubrication", nullptr, &R::lubrication,
+        "lubrication forces (--no-lubrication: a dry granular run)"),
+      d("lubrication", "hInner", "hInner", nullptr, &R::hInner, "inner cut-off of the gap / d_ij"),
+      d("lubrication", "hOuter", "hOuter", nullptr, &R::hOuter, "outer cut-off of the gap / d_ij"),
+      t("lubrication", "normal", "normalLubrication", "--normal-lubrication", &R::normalLubrication,
+        "eq. 1a as pairwise exact \"implicit\" dampers (allows a 10x larger dt) or \"explicit\" forces",
+        {"implicit", "explicit"}),
+      t("lubrication", "tangential", "tangentialLubrication", "--tangential-lubrication", &R::tangentialLubrication,
+        "eq. 1b on the surfaces' \"surface\" sliding velocity, the \"centres\"' relative velocity, or \"none\"",
+        {"surface", "centres", "none"}),
+      b("lubrication", "torque", "lubricationTorque", "--lubrication-torque", &R::lubricationTorque,
+        "true: the tangential lubrication force turns both spheres (-a n x F_t); false: it moves the centres only"),
+      t("model", "preset", "preset", "--preset", &R::preset, "a named model that sets the settings it names", {}),
+      d("run", "strain", "strain", "--strain", &R::strain, "total strain", false, true),
+      d("run", "transientStrain", "transientStrain", "--transient-strain", &R::transientStrain,
+        "strain left out of the averages", false, true),
+      d("run", "dtSafety", "dtSafety", nullptr, &R::dtSafety, "time step safety factor (Integrator.hpp)"),
+      d("run", "sampleStrain", "sampleStrain", nullptr, &R::sampleStrain, "strain between stress samples"),
+      d("run", "checkpointStrain", "checkpointStrain", nullptr, &R::checkpointStrain,
+        "strain between checkpoints (0: none)", true, false),
+      d("run", "snapshotStrain", "snapshotStrain", nullptr, &R::snapshotStrain,
+        "strain between particle snapshots (0: the final one only)", false, false),
+      d("run", "correlationDisplacement", "correlationDisplacement", nullptr, &R::correlationDisplacement,
+        "mean displacement by the mean flow over one velocity-correlation window [d]"),
+      i("run", "threads", "threads", "--threads", &R::threads, "OpenMP threads (0: all)", false, false),
+      t("run", "output", "output", "--output", &R::output, "output folder", {}, false, false),
+  };
+  return all;
+}
+
+std::string RunConfig::fingerprint() const {
+  std::string s;
+  for (const Setting& k : settings())
+    if (k.restart) s += (s.empty() ? "" : " ") + std::string(k.name) + "=" + k.value(*this);
+  return s;
+}
+
+std::string RunConfig::resultsFingerprint() const {
+  std::string s;
+  for (const Setting& k : settings())
+    if (k.results) s += (s.empty() ? "" : " ") + std::string(k.name) + "=" + k.value(*this);
+  return s;
 }
 
 const std::vector<Preset>& presets() {
@@ -202,20 +278,17 @@ void RunConfig::applyPreset() {
   if (!m) return;  // validate() names the allowed ones
   const std::string by = source.count("preset") ? source.at("preset") : "--preset";
   for (const auto& [key, value] : m->settings) {
-    const std::string k(key), v(value);
-    std::string* text = nullptr;
-    bool* flag = nullptr;
-    if (k == "tangentialLubrication") text = &tangentialLubrication;
-    else if (k == "lubricationTorque") flag = &lubricationTorque;
-    else throw std::logic_error("preset " + preset + " sets an unknown key " + k);
-    const std::string now = text ? *text : (*flag ? "true" : "false");
-    auto it = source.find(k);
+    const Setting* k = nullptr;
+    for (const Setting& q : settings())
+      if (std::string(q.name) == key) k = &q;
+    if (!k) throw std::logic_error("preset " + preset + " sets an unknown key " + key);
+    const std::string now = k->value(*this), v(value);
+    auto it = source.find(key);
     if (it != source.end() && now != v)
-      throw ConfigError(it->second + " = " + now + " contradicts " + by + " \"" + preset + "\", which sets " + k +
+      throw ConfigError(it->second + " = " + now + " contradicts " + by + " \"" + preset + "\", which sets " + key +
                         " = " + v + ": remove one of the two");
-    if (text) *text = v;
-    else *flag = v == "true";
-    if (it == source.end()) source[k] = by + " \"" + preset + "\"";
+    k->set(*this, v, by);
+    if (it == source.end()) source[key] = by + " \"" + preset + "\"";
   }
 }
 

@@ -1,6 +1,10 @@
-// Settings of a demShear run, read from a TOML file and/or flags, with
-// defaults and units declared once here. Every error names where the value
-// came from (file:line: table.key, or --flag) and what is allowed.
+// Settings of a demShear run, read from a TOML file and/or flags. The
+// defaults are RunConfig's member initialisers; settings() declares, once
+// for every setting, its TOML table and key, its flag, its meaning and what
+// it takes part in (restarts, reuse of finished points): the TOML reader,
+// the CLI, --help, the fingerprints and the README check all come from it.
+// Every error names where the value came from (file:line: table.key, or
+// --flag) and what is allowed.
 #pragma once
 
 #include <cstdint>
@@ -55,9 +59,38 @@ struct RunConfig {
   void applyPreset();
   /// Check every value; throws ConfigError naming the source.
   void validate() const;
-  /// Stable text of the settings that define the physics, for restarts
+  /// Stable text of the settings a restart must share with its checkpoint
+  /// ("key=value key=value ...")
   std::string fingerprint() const;
+  /// Those a finished run's results depend on, for a sweep to reuse a point
+  /// (fingerprint's, the total strain and what is averaged, not the
+  /// checkpoint cadence)
+  std::string resultsFingerprint() const;
 };
+
+/// One setting of RunConfig (exactly one of the member pointers is set)
+struct Setting {
+  const char* table;   ///< TOML table
+  const char* key;     ///< TOML key
+  const char* name;    ///< its name in RunConfig::source, presets and fingerprints
+  const char* flag;    ///< demShear run's flag, or nullptr (file only)
+  double RunConfig::*real = nullptr;
+  std::int64_t RunConfig::*integer = nullptr;
+  bool RunConfig::*boolean = nullptr;
+  std::string RunConfig::*text = nullptr;
+  const char* help = "";
+  bool restart = true;   ///< a restart must keep it
+  bool results = true;   ///< a finished point's results depend on it
+  std::vector<std::string> choices = {};  ///< the values a text setting allows
+
+  /// The value as text (numbers with 17 digits: read back exactly; fewer for people)
+  std::string value(const RunConfig& c, int digits = 17) const;
+  /// Set from text (a flag's argument); a wrong type or choice throws
+  /// ConfigError naming `where`
+  void set(RunConfig& c, const std::string& text, const std::string& where) const;
+};
+/// Every setting, in the order of the TOML tables
+const std::vector<Setting>& settings();
 
 /// A named model: the settings it fixes (key as in RunConfig::source, value as text)
 struct Preset {

@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cmath>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 
 #include "io/Config.hpp"
@@ -73,4 +76,54 @@ TEST(Config, UnknownPresetAndReadingAreRefusedWithTheAllowedOnes) {
   EXPECT_NE(f.find("demShearBadTangential.toml:2: lubrication.tangential must be \"surface\", \"centres\" or \"none\""),
             std::string::npos)
       << f;
+}
+
+// src/demShear/README.md's settings block says what settings() says: every
+// setting with its table and default, and nothing else
+TEST(Config, ReadmeSettingsBlockAgreesWithTheTable) {
+  std::ifstream in(SVM_SOURCE_DIR "/src/demShear/README.md");
+  ASSERT_TRUE(in) << "cannot read src/demShear/README.md";
+  std::string line, table;
+  bool inBlock = false;
+  std::map<std::string, std::string> documented;  // table.key -> default text
+  while (std::getline(in, line)) {
+    if (line.rfind("```toml", 0) == 0) { inBlock = true; continue; }
+    if (inBlock && line.rfind("```", 0) == 0) break;
+    if (!inBlock) continue;
+    const std::string body = line.substr(0, line.find('#'));
+    std::size_t at = 0;
+    if (body.size() > 0 && body[0] == '[') {
+      table = body.substr(1, body.find(']') - 1);
+      at = body.find(']') + 1;
+    }
+    std::stringstream s(body.substr(at));
+    for (std::string entry; std::getline(s, entry, ',');) {
+      const auto eq = entry.find('=');
+      if (eq == std::string::npos) continue;
+      auto trim = [](std::string x) {
+        x.erase(0, x.find_first_not_of(" \t"));
+        x.erase(x.find_last_not_of(" \t") + 1);
+        return x;
+      };
+      documented[table + "." + trim(entry.substr(0, eq))] = trim(entry.substr(eq + 1));
+    }
+  }
+  const RunConfig defaults;
+  for (const Setting& k : settings()) {
+    const std::string full = std::string(k.table) + "." + k.key;
+    auto it = documented.find(full);
+    ASSERT_NE(it, documented.end()) << full << " is not in the README's settings block";
+    std::string v = it->second;
+    if (k.text) {
+      ASSERT_GE(v.size(), 2u) << full;
+      EXPECT_EQ(v.substr(1, v.size() - 2), defaults.*(k.text)) << full;
+    } else if (k.boolean) {
+      EXPECT_EQ(v, k.value(defaults)) << full;
+    } else {
+      EXPECT_NEAR(std::stod(v), std::stod(k.value(defaults)), 1e-4 * std::fabs(std::stod(k.value(defaults))) + 1e-12)
+          << full << ": README " << v;
+    }
+    documented.erase(it);
+  }
+  for (const auto& [key, value] : documented) ADD_FAILURE() << key << " is in the README but not a setting";
 }
