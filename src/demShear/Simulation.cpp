@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <unistd.h>
 
 #include "analysis/BlockAverage.hpp"
 #include "analysis/Correlation.hpp"
@@ -24,9 +25,38 @@ namespace demShear {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+/// Refuse a run that cannot fit in memory before anything is allocated. Per
+/// particle: its state (~20 doubles), its share of the neighbour list (~40
+/// pairs of ~100 bytes with their constants, histories and dampers) and of
+/// the samples' force buffers: about 6 kB, measured at 37.4 MB for N = 30000;
+/// plus the cell grid, one entry of 16 bytes per cell of the box (its
+/// volume N pi d^3/(6 phi) over cells of ~1.5 d).
+void checkMemory(const RunConfig& c) {
+  const double n = double(c.particles);
+  const double meanVolume = M_PI / 6.0 * (1.0 + std::pow(c.sizeRatio, 3)) / 2.0;  // about, for equal volumes
+  const double cells = n * meanVolume / c.phi / std::pow(1.5, 3);
+  const double bytes = 6e3 * n + 16.0 * cells;
+  const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
+  const double machine = pages > 0 && pageSize > 0 ? double(pages) * double(pageSize) : 0.0;
+  if (machine > 0.0 && bytes > 0.8 * machine) {
+    char m[256];
+    std::snprintf(m, sizeof m,
+                  "%lld particles at phi %g need about %.3g GB (%.3g GB for the particles and lists, %.3g GB for "
+                  "the cell grid of the box), more than this machine's %.3g GB",
+                  static_cast<long long>(c.particles), c.phi, bytes / 1e9, 6e3 * n / 1e9, 16.0 * cells / 1e9,
+                  machine / 1e9);
+    throw ConfigError(m);
+  }
+}
+
+}  // namespace
+
 Simulation::Simulation(const RunConfig& c) : cfg_(c) {
   cfg_.applyPreset();
   cfg_.validate();
+  checkMemory(cfg_);
 #ifdef _OPENMP
   if (cfg_.threads > 0) omp_set_num_threads(int(cfg_.threads));
 #endif
@@ -55,6 +85,7 @@ void Simulation::initialise() {
   }
   // the contact and damper limits, and a small strain per step (Integrator.hpp)
   integ_.dt = std::min(stableTimeStep(p_, ff_, cfg_.dtSafety), kMaxStepStrain / box_.gammaDot);
+  checkStepCount();
   configureList();
   const double minL = box_.L.minCoeff();
   if (minL < 2.0 * (list_.cutoff + list_.skin))
@@ -66,6 +97,14 @@ void Simulation::initialise() {
   step_ = 0;
   samples_.clear();
   setIntervals();
+}
+
+void Simulation::checkStepCount() const {
+  const double steps = cfg_.strain / (box_.gammaDot * integ_.dt);
+  if (!(steps < 1e12))
+    throw ConfigError("strain " + std::to_string(cfg_.strain) + " at gammaDotHat " + std::to_string(box_.gammaDot) +
+                      " takes " + std::to_string(steps) + " steps of dt " + std::to_string(integ_.dt) +
+                      ": more than 1e12, beyond any run (raise the rate or lower the strain)");
 }
 
 void Simulation::configureList() {
@@ -494,6 +533,7 @@ void Simulation::writeCheckpoint(const std::string& path) const {
         putVec(o, corrSum_);
         putVec(o, corrPairs_);
         putVec(o, windowXi_);
+        put(o, list_.builds);
       },
       true);
 }
@@ -556,6 +596,7 @@ void Simulation::restart(const std::string& path) {
     getVec(in, corrSum_);
     getVec(in, corrPairs_);
     getVec(in, windowXi_);
+    get(in, list_.builds);
   } catch (const ConfigError&) {
     throw;
   } catch (const std::exception& e) {
@@ -564,6 +605,10 @@ void Simulation::restart(const std::string& path) {
   configureList();
   list_.markBuilt(p_, box_);
   setIntervals();
+  if (box_.strain >= cfg_.strain - 1e-12)
+    throw ConfigError("--restart " + path + " is at strain " + std::to_string(box_.strain) +
+                      ", at or past this run's strain " + std::to_string(cfg_.strain) +
+                      ": give a larger --strain to continue it");
 }
 
 }  // namespace demShear

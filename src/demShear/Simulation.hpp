@@ -58,6 +58,8 @@ class Simulation {
  private:
   void sample();
   void setIntervals();
+  /// Refuse a strain that takes more steps than any run could
+  void checkStepCount() const;
   void configureList();
   void writeSnapshot(const std::string& path) const;
   /// The correlation of the window that just ended (eq. 5), added to the sums

@@ -252,6 +252,8 @@ std::string runSweep(const SweepConfig& s, bool progress) {
           const double e = getErr(j);
           own += std::isfinite(e) ? e * e : 0.0;
         }
+        // one seed without a block error: not measured, never 0
+        if (n < 2 && !(own > 0.0)) return std::nan("");
         const double scatter = n > 1 ? std::sqrt(var / (n - 1) / n) : 0.0;
         return std::max(scatter, std::sqrt(own) / n);
       };

@@ -320,7 +320,10 @@ int main(int argc, char** argv) {
       return r.converged ? 0 : 1;
     }
     if (verify->parsed()) {
+      if (!(tolerance >= 0.0) || !std::isfinite(tolerance))
+        throw ConfigError("--tolerance must be a finite number >= 0, got " + std::to_string(tolerance));
       const std::vector<FlowPoint> data = readFlowCurve(table);
+      if (data.empty()) throw ConfigError(table + ": no data rows: nothing to verify");
       const suspension::NessSunCoefficients c = readCoefficients(coeffFile);
       double worst = 0.0;
       std::map<std::string, double> byRegime;

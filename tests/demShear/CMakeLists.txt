@@ -33,13 +33,20 @@ bad_run(unknownPreset "--preset must be one of \"NessSun2015\", got \"Ness\"" --
 bad_run(rateAboveTheSoftLimit "--gamma-dot-hat must lie in \\(0, 1\\]: at gammaDotHat = 1 a contact is sheared" --gamma-dot-hat 10 --strain 3)
 bad_run(configIsAFolder "inputs: is a folder, not a TOML settings file" --config ${CMAKE_CURRENT_SOURCE_DIR}/inputs)
 bad_run(duplicateSeeds "--seeds: 1 is listed twice" --seeds 1,1)
-bad_run(unwritableOutput "cannot create the output folder /proc/demShear-out: No such file or directory" --output /proc/demShear-out --particles 50 --strain 0.01 --transient-strain 0)
+bad_run(unwritableOutput "cannot create the output folder /proc/demShear-out: No such file or directory" --output /proc/demShear-out --particles 50 --strain 0.05 --transient-strain 0)
 bad_run(overAnInterruptedRun "interrupted/checkpoint.bin holds an interrupted run: continue it with --restart .*, or start again with --overwrite" --output ${CMAKE_CURRENT_SOURCE_DIR}/inputs/interrupted --particles 50 --strain 0.01 --transient-strain 0)
 bad_run(overAFinishedRun "finished/summary.json holds a finished run: choose another --output, or replace it with --overwrite" --output ${CMAKE_CURRENT_SOURCE_DIR}/inputs/finished --particles 50 --strain 0.01 --transient-strain 0)
 add_test(NAME demShear.badInput.duplicateSweepPoint
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "duplicatePhi.toml:2: sweep.phi: 0.5 is listed twice" ${ds} sweep ${CMAKE_CURRENT_SOURCE_DIR}/inputs/duplicatePhi.toml)
 bad_run(notANumber "--phi must be a number, got 0.5x" --phi 0.5x)
 bad_run(notABoolean "--lubrication-torque must be true or false, got maybe" --lubrication-torque maybe)
+bad_run(moreThanTheMachinesMemory "1000000000 particles at phi 0.56 need about .* GB .*more than this machine's" --particles 1000000000)
+bad_run(cellGridOfADiluteBox "2000 particles at phi 1e-09 need about .* GB for the cell grid of the box" --phi 1e-9)
+bad_run(noAveragedSamples "sampleStrain \\(default\\) leaves fewer than 10 samples in the averaged strain" --strain 1 --transient-strain 0.98)
+add_test(NAME demShear.badInput.verifyWithoutRows
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "headerOnly.csv: no data rows: nothing to verify" ${ds} verify --coeffs ${CMAKE_CURRENT_SOURCE_DIR}/inputs/headerOnly.csv --table ${CMAKE_CURRENT_SOURCE_DIR}/inputs/headerOnly.csv)
+add_test(NAME demShear.badInput.verifyNegativeTolerance
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "--tolerance must be a finite number >= 0" ${ds} verify --coeffs ${CMAKE_CURRENT_SOURCE_DIR}/inputs/headerOnly.csv --table ${CMAKE_CURRENT_SOURCE_DIR}/inputs/headerOnly.csv --tolerance -1)
 bad_run(notACheckpoint "--restart .*: not a demShear checkpoint" --restart ${CMAKE_CURRENT_SOURCE_DIR}/inputs/bad.toml)
 
 # Sweeps across MPI ranks: the same table as without MPI

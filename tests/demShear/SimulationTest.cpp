@@ -79,7 +79,33 @@ TEST(Simulation, RestartEqualsTheUninterruptedRun) {
   EXPECT_EQ(full.particles().x, resumed.particles().x);
   EXPECT_EQ(full.particles().vx, resumed.particles().vx);
   EXPECT_FALSE(std::filesystem::exists(b.output + "/checkpoint.bin"));  // finished: removed
-  EXPECT_TRUE(std::filesystem::exists(b.output + "/summary.json"));
+  // the whole summary is the same, its bookkeeping (list builds) included;
+  // only the output folder differs
+  auto summary = [](const std::string& dir) {
+    std::ifstream in(dir + "/summary.json");
+    return nlohmann::json::parse(in);
+  };
+  EXPECT_EQ(summary(a.output), summary(b.output));
+}
+
+// A checkpoint at or past the run's strain is refused (continued, it would
+// report the checkpoint's strain and skip the correlation)
+TEST(Simulation, RestartPastTheRunsStrainIsRefused) {
+  RunConfig b = small("demShearRestartPast");
+  b.strain = 0.2;
+  b.checkpointStrain = 0.15;
+  Simulation killed(b);
+  killed.initialise();
+  killed.run(false, long(std::llround(0.16 / (b.gammaDotHat * killed.timeStep()))));
+  RunConfig shorter = b;
+  shorter.strain = 0.12;
+  Simulation past(shorter);
+  try {
+    past.restart(b.output + "/checkpoint.bin");
+    FAIL() << "a checkpoint at strain 0.15 was continued to 0.12";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("give a larger --strain"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Simulation, RestartFromAnotherCheckpointFormatNamesBothFormats) {

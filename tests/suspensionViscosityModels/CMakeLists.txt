@@ -47,6 +47,8 @@ bad_input(misspeltCommonKeyword "Unknown keyword 'nuMaxx' in dictionary .*MaronP
           "nuFluid 1e-6, nuMaxx 1e-3,")
 bad_input(trulssonLimitsReversed "muT2 = 0.3 is below muT1 = 0.38" NessSun
           "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, stressRatioLaw Trulsson, muT2 0.3,")
+bad_input(nuMaxBelowTheSolvent "Entry 'nuMax' = 1e-07 .*out of range" NessSun
+          "d 1e-4, rho 1000, kn 100, nuFluid 1e-6, nuMax 1e-7,")
 bad_input(badAboveMaxPackingMode "aboveMaxPacking clip in .*EilersCoeffs" Eilers
           "nuFluid 1e-6, aboveMaxPacking clip,")
 

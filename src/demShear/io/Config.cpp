@@ -127,6 +127,11 @@ void RunConfig::validate() const {
   }
   check(dtSafety > 0.0 && dtSafety <= 1.0, "dtSafety", "dtSafety", "must lie in (0, 1]", dtSafety);
   check(sampleStrain > 0.0, "sampleStrain", "sampleStrain", "must be > 0", sampleStrain);
+  // the averages need samples, and a block error needs ten of them
+  check((strain - transientStrain) / sampleStrain >= 10.0 - 1e-9, "sampleStrain", "sampleStrain",
+        "leaves fewer than 10 samples in the averaged strain (strain - transientStrain = " +
+            std::to_string(strain - transientStrain) + "): lower it, or average over more strain",
+        sampleStrain);
   check(checkpointStrain >= 0.0, "checkpointStrain", "checkpointStrain", "must be >= 0", checkpointStrain);
   check(correlationDisplacement > 0.0, "correlationDisplacement", "correlationDisplacement", "must be > 0",
         correlationDisplacement);

@@ -119,6 +119,14 @@ Foam::viscosityModels::suspensionViscosityModel::solidFraction() const
             << " from " << mesh.time().timeName() << endl;
 
         volScalarField* alphaPtr = new volScalarField(io, mesh);
+        if (alphaPtr->dimensions() != dimless)
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << "phiField " << phiFieldName_ << " (" << io.objectPath()
+                << ") has dimensions " << alphaPtr->dimensions()
+                << ": a solid fraction is dimensionless [0 0 0 0 0 0 0]"
+                << exit(FatalIOError);
+        }
         alphaPtr->store();
     }
 
@@ -262,8 +270,9 @@ bool Foam::viscosityModels::suspensionViscosityModel::read
     nuFluid_ = readCoeff("nuFluid", dimViscosity, 0, VGREAT, true, false);
     shearRateMin_ =
         readCoeff("shearRateMin", dimless/dimTime, 0, VGREAT, false, false, 0.0);
+    // a cap below the solvent's own viscosity would cap every cell
     nuMax_ =
-        readCoeff("nuMax", dimViscosity, 0, VGREAT, true, false, 1e6*nuFluid_);
+        readCoeff("nuMax", dimViscosity, nuFluid_, VGREAT, true, false, 1e6*nuFluid_);
     nuRelax_ = readCoeff("nuRelax", dimless, 0, 1, true, false, 1.0);
     writeFields_ = coeffs_.getOrDefault<Switch>("writeFields", false);
 
