@@ -265,8 +265,9 @@ std::string RunConfig::resultsFingerprint() const {
 }
 
 const std::vector<Preset>& presets() {
-  // The paper's model as we read it: what tutorials/demShear/measured/reproduction
-  // found to reproduce its viscous regime and Table I (README, "beside the paper")
+  // The paper's model as we read it: the reading of eq. 1b closest to Table I's
+  // viscous regime in tutorials/demShear/reproduction (1.1-1.6x its eta_s,
+  // fluid-dominated; the default reading is 2-6x): its README has the numbers
   static const std::vector<Preset> all = {
       {"NessSun2015",
        "the paper's model as we read it: eq. 1b on the surfaces' sliding velocity, its force without a torque",
