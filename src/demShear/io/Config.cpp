@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
+#include <utility>
 #include <toml++/toml.h>
 
 namespace demShear {
@@ -175,76 +177,61 @@ void Setting::set(RunConfig& c, const std::string& t, const std::string& where) 
 
 const std::vector<Setting>& settings() {
   using R = RunConfig;
-  auto d = [](const char* table, const char* key, const char* name, const char* flag, double R::*m,
-              const char* help, bool restart = true, bool results = true) {
+  // one builder for every kind: the member pointer's type says which it is
+  auto make = [](const char* table, const char* key, const char* name, const char* flag, auto R::*m,
+                 const char* help, bool restart = true, bool results = true) {
     Setting s{table, key, name, flag};
-    s.real = m;
+    using T = std::remove_reference_t<decltype(std::declval<R&>().*m)>;
+    if constexpr (std::is_same_v<T, double>) s.real = m;
+    else if constexpr (std::is_same_v<T, std::int64_t>) s.integer = m;
+    else if constexpr (std::is_same_v<T, bool>) s.boolean = m;
+    else s.text = m;
     s.help = help;
     s.restart = restart;
     s.results = results;
     return s;
   };
-  auto i = [](const char* table, const char* key, const char* name, const char* flag, std::int64_t R::*m,
-              const char* help, bool restart = true, bool results = true) {
-    Setting s{table, key, name, flag};
-    s.integer = m;
-    s.help = help;
-    s.restart = restart;
-    s.results = results;
-    return s;
-  };
-  auto b = [](const char* table, const char* key, const char* name, const char* flag, bool R::*m,
-              const char* help) {
-    Setting s{table, key, name, flag};
-    s.boolean = m;
-    s.help = help;
-    return s;
-  };
-  auto t = [](const char* table, const char* key, const char* name, const char* flag, std::string R::*m,
-              const char* help, std::vector<std::string> choices, bool restart = true, bool results = true) {
-    Setting s{table, key, name, flag};
-    s.text = m;
-    s.help = help;
+  auto t = [&make](const char* table, const char* key, const char* name, const char* flag, std::string R::*m,
+                   const char* help, std::vector<std::string> choices, bool restart = true, bool results = true) {
+    Setting s = make(table, key, name, flag, m, help, restart, results);
     s.choices = std::move(choices);
-    s.restart = restart;
-    s.results = results;
     return s;
   };
   static const std::vector<Setting> all = {
-      d("system", "phi", "phi", "--phi", &R::phi, "solid volume fraction"),
-      i("system", "particles", "particles", "--particles", &R::particles, "number of spheres"),
-      d("system", "sizeRatio", "sizeRatio", nullptr, &R::sizeRatio, "large/small diameter (equal volumes of each)"),
-      i("system", "seed", "seed", "--seed", &R::seed, "seed of the initial state"),
-      d("flow", "gammaDotHat", "gammaDotHat", "--gamma-dot-hat", &R::gammaDotHat,
+      make("system", "phi", "phi", "--phi", &R::phi, "solid volume fraction"),
+      make("system", "particles", "particles", "--particles", &R::particles, "number of spheres"),
+      make("system", "sizeRatio", "sizeRatio", nullptr, &R::sizeRatio, "large/small diameter (equal volumes of each)"),
+      make("system", "seed", "seed", "--seed", &R::seed, "seed of the initial state"),
+      make("flow", "gammaDotHat", "gammaDotHat", "--gamma-dot-hat", &R::gammaDotHat,
         "shear rate gammaDot sqrt(rho d^3/kn)"),
-      d("flow", "etaHat", "etaHat", "--eta-hat", &R::etaHat, "fluid viscosity etaF/sqrt(kn rho d)"),
-      d("contact", "friction", "friction", "--friction", &R::friction, "Coulomb friction mu_p"),
-      d("contact", "ktOverKn", "ktOverKn", nullptr, &R::ktOverKn, "tangential/normal contact stiffness"),
-      b("lubrication", "enabled", "lubrication", nullptr, &R::lubrication,
+      make("flow", "etaHat", "etaHat", "--eta-hat", &R::etaHat, "fluid viscosity etaF/sqrt(kn rho d)"),
+      make("contact", "friction", "friction", "--friction", &R::friction, "Coulomb friction mu_p"),
+      make("contact", "ktOverKn", "ktOverKn", nullptr, &R::ktOverKn, "tangential/normal contact stiffness"),
+      make("lubrication", "enabled", "lubrication", nullptr, &R::lubrication,
         "lubrication forces (--no-lubrication: a dry granular run)"),
-      d("lubrication", "hInner", "hInner", nullptr, &R::hInner, "inner cut-off of the gap / d_ij"),
-      d("lubrication", "hOuter", "hOuter", nullptr, &R::hOuter, "outer cut-off of the gap / d_ij"),
+      make("lubrication", "hInner", "hInner", nullptr, &R::hInner, "inner cut-off of the gap / d_ij"),
+      make("lubrication", "hOuter", "hOuter", nullptr, &R::hOuter, "outer cut-off of the gap / d_ij"),
       t("lubrication", "normal", "normalLubrication", "--normal-lubrication", &R::normalLubrication,
         "eq. 1a as pairwise exact \"implicit\" dampers (allows a 10x larger dt) or \"explicit\" forces",
         {"implicit", "explicit"}),
       t("lubrication", "tangential", "tangentialLubrication", "--tangential-lubrication", &R::tangentialLubrication,
         "eq. 1b on the surfaces' \"surface\" sliding velocity, the \"centres\"' relative velocity, or \"none\"",
         {"surface", "centres", "none"}),
-      b("lubrication", "torque", "lubricationTorque", "--lubrication-torque", &R::lubricationTorque,
+      make("lubrication", "torque", "lubricationTorque", "--lubrication-torque", &R::lubricationTorque,
         "true: the tangential lubrication force turns both spheres (-a n x F_t); false: it moves the centres only"),
       t("model", "preset", "preset", "--preset", &R::preset, "a named model that sets the settings it names", {}),
-      d("run", "strain", "strain", "--strain", &R::strain, "total strain", false, true),
-      d("run", "transientStrain", "transientStrain", "--transient-strain", &R::transientStrain,
+      make("run", "strain", "strain", "--strain", &R::strain, "total strain", false, true),
+      make("run", "transientStrain", "transientStrain", "--transient-strain", &R::transientStrain,
         "strain left out of the averages", false, true),
-      d("run", "dtSafety", "dtSafety", nullptr, &R::dtSafety, "time step safety factor (Integrator.hpp)"),
-      d("run", "sampleStrain", "sampleStrain", nullptr, &R::sampleStrain, "strain between stress samples"),
-      d("run", "checkpointStrain", "checkpointStrain", nullptr, &R::checkpointStrain,
+      make("run", "dtSafety", "dtSafety", nullptr, &R::dtSafety, "time step safety factor (Integrator.hpp)"),
+      make("run", "sampleStrain", "sampleStrain", nullptr, &R::sampleStrain, "strain between stress samples"),
+      make("run", "checkpointStrain", "checkpointStrain", nullptr, &R::checkpointStrain,
         "strain between checkpoints (0: none)", true, false),
-      d("run", "snapshotStrain", "snapshotStrain", nullptr, &R::snapshotStrain,
+      make("run", "snapshotStrain", "snapshotStrain", nullptr, &R::snapshotStrain,
         "strain between particle snapshots (0: the final one only)", false, false),
-      d("run", "correlationDisplacement", "correlationDisplacement", nullptr, &R::correlationDisplacement,
+      make("run", "correlationDisplacement", "correlationDisplacement", nullptr, &R::correlationDisplacement,
         "mean displacement by the mean flow over one velocity-correlation window [d]"),
-      i("run", "threads", "threads", "--threads", &R::threads, "OpenMP threads (0: all)", false, false),
+      make("run", "threads", "threads", "--threads", &R::threads, "OpenMP threads (0: all)", false, false),
       t("run", "output", "output", "--output", &R::output, "output folder", {}, false, false),
   };
   return all;
