@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -461,7 +462,18 @@ namespace {
 // 4: damper slabs by the lower sphere of each pair (two colours)
 // 5: samples and pair sums carry the dissipation and the mean spin
 // 6: three readings of the radial distributions; correlation windows back to back
-const char kMagic[] = "demShear-checkpoint-6";
+// 7: the list-build count, and a checksum of every byte at the end
+const char kMagic[] = "demShear-checkpoint-7";
+
+/// 64-bit FNV-1a of a byte range
+std::uint64_t checksum(const char* data, std::size_t n) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::size_t k = 0; k < n; ++k) {
+    h ^= static_cast<unsigned char>(data[k]);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
 
 template <class T>
 void put(std::ostream& o, const T& v) {
@@ -501,46 +513,57 @@ std::string getString(std::istream& i) {
 }  // namespace
 
 void Simulation::writeCheckpoint(const std::string& path) const {
+  // the body, then its checksum (a restart refuses a file whose bytes changed)
+  std::ostringstream body(std::ios::binary);
+  {
+    std::ostream& o = body;
+    putString(o, kMagic);
+    putString(o, cfg_.fingerprint());
+    int threads = 1;
+#ifdef _OPENMP
+    threads = omp_get_max_threads();
+#endif
+    put(o, threads);
+    put(o, step_);
+    put(o, box_.strain);
+    put(o, box_.L);
+    put(o, integ_.dt);
+    for (auto* v : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz, &p_.radius})
+      putVec(o, *v);
+    putVec(o, list_.rowStart);
+    putVec(o, list_.partner);
+    putVec(o, list_.margin);
+    putVec(o, list_.range2);
+    putVec(o, list_.workStart);
+    for (auto* v : {&list_.hx, &list_.hy, &list_.hz}) putVec(o, *v);
+    for (auto* v : {&ff_.fx, &ff_.fy, &ff_.fz, &ff_.tx, &ff_.ty, &ff_.tz}) putVec(o, *v);
+    putVec(o, ff_.packDampers());
+    put(o, lastSums_);
+    put(o, std::uint64_t(samples_.size()));
+    for (const Sample& s : samples_) put(o, s);
+    putVec(o, vbar_);
+    put(o, vbarSamples_);
+    putVec(o, corrSum_);
+    putVec(o, corrPairs_);
+    putVec(o, windowXi_);
+    put(o, list_.builds);
+  }
+  const std::string bytes = body.str();
+  const std::uint64_t sum = checksum(bytes.data(), bytes.size());
   writeAtomically(
       path,
       [&](std::ostream& o) {
-        putString(o, kMagic);
-        putString(o, cfg_.fingerprint());
-        int threads = 1;
-#ifdef _OPENMP
-        threads = omp_get_max_threads();
-#endif
-        put(o, threads);
-        put(o, step_);
-        put(o, box_.strain);
-        put(o, box_.L);
-        put(o, integ_.dt);
-        for (auto* v : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz, &p_.radius})
-          putVec(o, *v);
-        putVec(o, list_.rowStart);
-        putVec(o, list_.partner);
-        putVec(o, list_.margin);
-        putVec(o, list_.range2);
-        putVec(o, list_.workStart);
-        for (auto* v : {&list_.hx, &list_.hy, &list_.hz}) putVec(o, *v);
-        for (auto* v : {&ff_.fx, &ff_.fy, &ff_.fz, &ff_.tx, &ff_.ty, &ff_.tz}) putVec(o, *v);
-        putVec(o, ff_.packDampers());
-        put(o, lastSums_);
-        put(o, std::uint64_t(samples_.size()));
-        for (const Sample& s : samples_) put(o, s);
-        putVec(o, vbar_);
-        put(o, vbarSamples_);
-        putVec(o, corrSum_);
-        putVec(o, corrPairs_);
-        putVec(o, windowXi_);
-        put(o, list_.builds);
+        o.write(bytes.data(), std::streamsize(bytes.size()));
+        put(o, sum);
       },
       true);
 }
 
 void Simulation::restart(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError("--restart " + path + ": cannot read the file");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw ConfigError("--restart " + path + ": cannot read the file");
+  std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  std::istringstream in(bytes, std::ios::binary);
   try {
     const std::string magic = getString(in);
     const std::string family = "demShear-checkpoint-";
@@ -551,6 +574,14 @@ void Simulation::restart(const std::string& path) {
                           std::string(kMagic).substr(family.size()) + "): run the point again from the start");
       throw std::runtime_error("not a demShear checkpoint");
     }
+    // every byte as written: the body's checksum in its last 8 bytes
+    std::uint64_t stored = 0;
+    if (bytes.size() < sizeof stored) throw std::runtime_error("checkpoint is truncated");
+    std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
+    if (stored != checksum(bytes.data(), bytes.size() - sizeof stored))
+      throw ConfigError("--restart " + path +
+                        ": the checksum does not match: the file was changed or damaged since demShear wrote it; "
+                        "run the point again from the start");
     const std::string fp = getString(in);
     if (fp != cfg_.fingerprint())
       throw ConfigError("--restart " + path + " was written by a run with other settings:\n  file: " + fp +

@@ -282,3 +282,27 @@ TEST(Simulation, TimeStepBoundsTheStrainOfAStep) {
   slow.initialise();
   EXPECT_NEAR(slow.timeStep(), 0.1 * std::sqrt(M_PI / 12.0), 1e-12);  // 0.1 sqrt(m_eff/kn)
 }
+
+// A checkpoint whose bytes changed after demShear wrote it (16 flipped in
+// the middle: positions and velocities) is refused, not continued
+TEST(Simulation, DamagedCheckpointIsRefused) {
+  const RunConfig b = small("demShearDamaged");
+  Simulation killed(b);
+  killed.initialise();
+  killed.run(false, long(std::llround(b.checkpointStrain / (b.gammaDotHat * killed.timeStep()))));
+  const std::string path = b.output + "/checkpoint.bin";
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(0, std::ios::end);
+    const auto size = f.tellg();
+    f.seekp(size / 2);
+    for (int k = 0; k < 16; ++k) f.put(char(0x5a));
+  }
+  Simulation s(b);
+  try {
+    s.restart(path);
+    FAIL() << "a damaged checkpoint was continued";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("the checksum does not match"), std::string::npos) << e.what();
+  }
+}
