@@ -130,8 +130,10 @@ void Foam::viscosityModels::NessSun::calcNu()
         }
     );
 
-    // The extra fields are only needed when they are written
-    if (writeFields_ && particlePressure_.valid() && U_.time().writeTime())
+    // The extra fields, every update while writeFields is on: a run can end
+    // and write at any iteration (residualControl's writeAndEnd), so fields
+    // updated only at scheduled write times would be written stale (as 0)
+    if (writeFields_ && particlePressure_.valid())
     {
         const tmp<volScalarField> tsr(strainRate());
         const volScalarField& sr = tsr();
