@@ -10,6 +10,7 @@ add_library(demShearCore STATIC
   Simulation.cpp
   Sweep.cpp
   analysis/Fit.cpp
+  commands/Bench.cpp
   commands/Microstructure.cpp
   physics/ForceField.cpp
   io/Config.cpp
