@@ -298,9 +298,9 @@ void Simulation::writeResults() const {
     for (const Sample* s : steady) v.push_back(f(*s));
     return blockAverage(v);
   };
-  auto me = [](const MeanError& m) {
-    return nlohmann::json{{"mean", m.mean}, {"error", std::isnan(m.error) ? nlohmann::json() : nlohmann::json(m.error)}};
-  };
+  // a number, or null where it was not measured (NaN, infinite)
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  auto me = [&num](const MeanError& m) { return nlohmann::json{{"mean", m.mean}, {"error", num(m.error)}}; };
   // a shear component by contribution, and its mean total
   auto shear = [&](auto component, double* totalMean) {
     const MeanError t = series([&](const Sample& s) { return component(s.stress.total()); });
@@ -365,19 +365,16 @@ void Simulation::writeResults() const {
   j["dissipation"] = {{"powerIn", me(in)},
                       {"lubrication", me(dl)},
                       {"friction", me(df)},
-                      {"imbalance", {{"mean", gap.mean / in.mean},
-                                     {"error", std::isnan(gap.error) ? nlohmann::json()
-                                                                     : nlohmann::json(gap.error / std::fabs(in.mean))}}}};
+                      {"imbalance", {{"mean", gap.mean / in.mean}, {"error", num(gap.error / std::fabs(in.mean))}}}};
   j["fabricA12"] = {{"contact", me(aC)}, {"lubrication", me(aL)}};
   // eq. 5 averaged over the windows, xi fitted to it (with the fit's error),
   // and the windows' own xi (mean and its standard error)
   j["correlationLength"] = nullptr;
   const std::size_t windows = windowXi_.size();
   if (windows > 0) {
-    const double dr = 0.25;  // velocityCorrelation's bins
     std::vector<double> r(corrSum_.size()), c(corrSum_.size());
     for (std::size_t b = 0; b < r.size(); ++b) {
-      r[b] = (double(b) + 0.5) * dr;
+      r[b] = (double(b) + 0.5) * kCorrelationBin;  // velocityCorrelation's bin centres
       c[b] = corrSum_[b] / double(windows);
     }
     const Decay fit = correlationFit(r, c);
@@ -389,7 +386,6 @@ void Simulation::writeResults() const {
     for (double x : xs) m += x;
     m = xs.empty() ? std::nan("") : m / double(xs.size());
     for (double x : xs) var += (x - m) * (x - m);
-    auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
     j["correlation"] = {{"xi", num(fit.xi)},
                         {"xiFitError", num(fit.error)},
                         {"windows", windows},
@@ -409,7 +405,6 @@ void Simulation::writeResults() const {
     std::vector<Fourier2> f;
     for (const Sample* s : steady) f.push_back(secondHarmonic(bins(*s), kAngleBins));
     const Harmonic h = harmonicOf(f);
-    auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
     return nlohmann::json{{"mean", num(h.mean.mean)},       {"meanError", num(h.mean.error)},
                           {"amplitude", num(h.amplitude)},  {"amplitudeError", num(h.amplitudeError)},
                           {"relative", num(h.relative)},    {"relativeError", num(h.relativeError)},
@@ -440,15 +435,20 @@ void Simulation::writeResults() const {
     for (int b = 0; b < kAngleBins; ++b) m = std::max(m, std::fabs(a[b]));
     return m > 0.0 ? m : 1.0;
   };
+  double cMax[kRadialDefinitions], lMax[kRadialDefinitions];
+  for (int d = 0; d < kRadialDefinitions; ++d) {
+    cMax[d] = maxOf(cb[d]);
+    lMax[d] = maxOf(lb[d]);
+  }
+  const double vMax = maxOf(vb);
   writeAtomically(cfg_.output + "/radial.csv", [&](std::ostream& o) {
     o << "angle_deg,contact_force,lubrication_force,relative_velocity";
     for (int d = 1; d < kRadialDefinitions; ++d) o << ",contact_" << radialName(d) << ",lubrication_" << radialName(d);
     o << "\n";
     for (int b = 0; b < kAngleBins; ++b) {
-      o << (b + 0.5) * 180.0 / kAngleBins << "," << cb[kByPair][b] / maxOf(cb[kByPair]) << ","
-        << lb[kByPair][b] / maxOf(lb[kByPair]) << "," << vb[b] / maxOf(vb);
-      for (int d = 1; d < kRadialDefinitions; ++d)
-        o << "," << cb[d][b] / maxOf(cb[d]) << "," << lb[d][b] / maxOf(lb[d]);
+      o << (b + 0.5) * 180.0 / kAngleBins << "," << cb[kByPair][b] / cMax[kByPair] << ","
+        << lb[kByPair][b] / lMax[kByPair] << "," << vb[b] / vMax;
+      for (int d = 1; d < kRadialDefinitions; ++d) o << "," << cb[d][b] / cMax[d] << "," << lb[d][b] / lMax[d];
       o << "\n";
     }
   });

@@ -27,13 +27,16 @@ struct Correlation {
   std::vector<long> n;    ///< pairs per bin
 };
 
+/// Width of c(r)'s bins [d]: bin b spans [b, b + 1) kCorrelationBin
+constexpr double kCorrelationBin = 0.25;
+
 /// c(r) over the pairs closer than rMax = min(half the smallest box edge,
 /// rCap), bins of width dr; vbar holds 3 components per particle. The cap
 /// (10 d, several correlation lengths: the paper's xi stay below ~3 d) and
 /// a cell search keep the cost linear in N for large systems. OpenMP over
 /// particles, the bins summed in thread order.
 inline Correlation velocityCorrelation(const Particles& p, const LeesEdwardsBox& box,
-                                       const std::vector<double>& vbar, double dr = 0.25,
+                                       const std::vector<double>& vbar, double dr = kCorrelationBin,
                                        double rCap = 10.0) {
   const double rMax = std::min(0.5 * box.L.minCoeff(), rCap);
   const std::size_t nb = std::size_t(rMax / dr);
