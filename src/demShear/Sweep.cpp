@@ -61,15 +61,12 @@ void SweepConfig::readToml(const std::string& path) {
   numbers("etaHat", etaHat, false);
   std::vector<double> sd;
   numbers("seeds", sd, false);
-  // a value twice would run once and count twice (and race in one folder)
   auto once = [&](const std::string& key, const std::vector<double>& v) {
-    for (std::size_t a = 0; a < v.size(); ++a)
-      for (std::size_t b = a + 1; b < v.size(); ++b)
-        if (v[a] == v[b]) {
-          std::ostringstream m;
-          m << where(*s->get(key), key) << ": " << v[a] << " is listed twice";
-          throw ConfigError(m.str());
-        }
+    if (const double* twice = repeatedValue(v)) {
+      std::ostringstream m;
+      m << where(*s->get(key), key) << ": " << *twice << " is listed twice";
+      throw ConfigError(m.str());
+    }
   };
   once("phi", phi);
   once("gammaDotHat", gammaDotHat);

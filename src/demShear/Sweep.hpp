@@ -43,6 +43,16 @@ struct SweepConfig {
   void readToml(const std::string& path);
 };
 
+/// The first value listed twice in v, or nullptr: a sweep value or seed twice
+/// would run once, count twice and race in one folder
+template <class T>
+const T* repeatedValue(const std::vector<T>& v) {
+  for (std::size_t a = 0; a < v.size(); ++a)
+    for (std::size_t b = a + 1; b < v.size(); ++b)
+      if (v[a] == v[b]) return &v[a];
+  return nullptr;
+}
+
 /// Whether dir holds a finished run of exactly these settings (summary.json
 /// with their fingerprint). A summary of other settings is refused
 /// (ConfigError naming the settings that differ); one that is not JSON

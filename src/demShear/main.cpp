@@ -134,10 +134,8 @@ int main(int argc, char** argv) {
 
       if (!seedList.empty()) {
         if (!restartFile.empty()) throw ConfigError("--seeds and --restart do not go together (an ensemble resumes by itself)");
-        for (std::size_t a = 0; a < seedList.size(); ++a)
-          for (std::size_t b = a + 1; b < seedList.size(); ++b)
-            if (seedList[a] == seedList[b])
-              throw ConfigError("--seeds: " + std::to_string(seedList[a]) + " is listed twice");
+        if (const std::int64_t* twice = repeatedValue(seedList))
+          throw ConfigError("--seeds: " + std::to_string(*twice) + " is listed twice");
         // an ensemble is a one-point sweep over the seeds
         SweepConfig sc;
         sc.base = merged;
