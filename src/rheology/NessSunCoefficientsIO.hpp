@@ -26,13 +26,8 @@ inline NessSunCoefficients coefficientsFromEntries(const std::map<std::string, s
     auto it = e.find(k.key);
     if (it == e.end()) continue;
     double v;
-    try {
-      std::size_t used = 0;
-      v = std::stod(it->second, &used);
-      if (used != it->second.size()) throw std::invalid_argument("trailing text");
-    } catch (const std::exception&) {
+    if (!parseNumber(it->second, v))
       throw std::runtime_error(std::string("coefficient ") + k.key + " is not a number: " + it->second);
-    }
     if (!k.allows(v))
       throw std::runtime_error(std::string("coefficient ") + k.key + " = " + it->second + " is out of range: allowed " +
                                k.key + " in " + k.range());

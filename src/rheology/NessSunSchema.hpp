@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -91,6 +92,17 @@ inline const std::vector<CoefficientSpec>& nessSunSchema() {
        "Trulsson et al.: K scale"},
   };
   return schema;
+}
+
+/// text as one number, all of it ("0.3x" and "" are not); NaN parses
+inline bool parseNumber(const std::string& text, double& out) {
+  try {
+    std::size_t used = 0;
+    out = std::stod(text, &used);
+    return used == text.size();
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 /// The spec of `key`, or nullptr

@@ -128,13 +128,7 @@ inline suspension::NessSunCoefficients readCoefficients(const std::string& path)
     const suspension::CoefficientSpec* spec = suspension::coefficientSpec(key.text);
     if (!spec) fail(key.line, key.text + ": unknown key (allowed: " + suspension::coefficientKeys() + ", stressRatioLaw)");
     double x;
-    try {
-      std::size_t used = 0;
-      x = std::stod(v, &used);
-      if (used != v.size()) throw std::invalid_argument("trailing");
-    } catch (const std::exception&) {
-      fail(key.line, key.text + " must be a number, got " + v);
-    }
+    if (!suspension::parseNumber(v, x)) fail(key.line, key.text + " must be a number, got " + v);
     if (!spec->allows(x)) fail(key.line, key.text + " = " + v + " is out of range: allowed " + key.text + " in " + spec->range());
     spec->ref(c) = x;
   }
