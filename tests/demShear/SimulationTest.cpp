@@ -31,6 +31,28 @@ RunConfig small(const std::string& out) {
   return c;
 }
 
+/// A run of c killed, as kill -9 would, `extraSteps` steps after the step
+/// that reaches `strain` (its checkpoints stay in c.output); that step count
+long killedAt(const RunConfig& c, double strain, long extraSteps = 0) {
+  Simulation killed(c);
+  killed.initialise();
+  const long at = long(std::llround(strain / (c.gammaDotHat * killed.timeStep()))) + extraSteps;
+  killed.run(false, at);
+  return at;
+}
+
+/// The message of the ConfigError a restart of c from `checkpoint` throws,
+/// or "" when it is accepted
+std::string restartRefusal(const RunConfig& c, const std::string& checkpoint) {
+  Simulation s(c);
+  try {
+    s.restart(checkpoint);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 }  // namespace
 
 TEST(Simulation, DiluteNonInteractingSystemStreamsAffinely) {
@@ -61,10 +83,7 @@ TEST(Simulation, RestartEqualsTheUninterruptedRun) {
 
   // the same settings, killed right after the first checkpoint ...
   const RunConfig b = small("demShearRestartB");
-  Simulation killed(b);
-  killed.initialise();
-  const long atCheckpoint = long(std::llround(b.checkpointStrain / (b.gammaDotHat * killed.timeStep())));
-  killed.run(false, atCheckpoint);
+  const long atCheckpoint = killedAt(b, b.checkpointStrain);
   ASSERT_TRUE(std::filesystem::exists(b.output + "/checkpoint.bin"));
   // ... and continued
   Simulation resumed(b);
@@ -94,18 +113,11 @@ TEST(Simulation, RestartPastTheRunsStrainIsRefused) {
   RunConfig b = small("demShearRestartPast");
   b.strain = 0.2;
   b.checkpointStrain = 0.15;
-  Simulation killed(b);
-  killed.initialise();
-  killed.run(false, long(std::llround(0.16 / (b.gammaDotHat * killed.timeStep()))));
+  killedAt(b, 0.16);
   RunConfig shorter = b;
   shorter.strain = 0.12;
-  Simulation past(shorter);
-  try {
-    past.restart(b.output + "/checkpoint.bin");
-    FAIL() << "a checkpoint at strain 0.15 was continued to 0.12";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("give a larger --strain"), std::string::npos) << e.what();
-  }
+  const std::string e = restartRefusal(shorter, b.output + "/checkpoint.bin");
+  EXPECT_NE(e.find("give a larger --strain"), std::string::npos) << "a checkpoint at strain 0.15 continued to 0.12: " << e;
 }
 
 TEST(Simulation, RestartFromAnotherCheckpointFormatNamesBothFormats) {
@@ -119,34 +131,21 @@ TEST(Simulation, RestartFromAnotherCheckpointFormatNamesBothFormats) {
     o.write(reinterpret_cast<const char*>(&n), sizeof n);
     o.write(magic.data(), std::streamsize(n));
   }
-  Simulation s(b);
-  try {
-    s.restart(path);
-    FAIL() << "an old checkpoint was accepted";
-  } catch (const ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("another version"), std::string::npos) << what;
-    EXPECT_NE(what.find("format 3"), std::string::npos) << what;
-  }
+  const std::string what = restartRefusal(b, path);
+  EXPECT_NE(what.find("another version"), std::string::npos) << "an old checkpoint: " << what;
+  EXPECT_NE(what.find("format 3"), std::string::npos) << what;
 }
 
 TEST(Simulation, RestartFromAnotherConfigurationIsRefused) {
   RunConfig b = small("demShearRestartC");
-  Simulation killed(b);
-  killed.initialise();
-  killed.run(false, 1 + long(std::llround(b.checkpointStrain / (b.gammaDotHat * killed.timeStep()))));
+  killedAt(b, b.checkpointStrain, 1);
   RunConfig other = b;
   other.phi = 0.5;
-  Simulation s(other);
   // refused for its settings (a missing file throws a ConfigError too)
-  try {
-    s.restart(b.output + "/checkpoint.bin");
-    FAIL() << "a checkpoint of phi 0.55 was taken for phi 0.5";
-  } catch (const ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("was written by a run with other settings"), std::string::npos) << what;
-    EXPECT_NE(what.find("phi=0.55"), std::string::npos) << what;
-  }
+  const std::string what = restartRefusal(other, b.output + "/checkpoint.bin");
+  EXPECT_NE(what.find("was written by a run with other settings"), std::string::npos)
+      << "a checkpoint of phi 0.55 for phi 0.5: " << what;
+  EXPECT_NE(what.find("phi=0.55"), std::string::npos) << what;
 }
 
 #ifdef _OPENMP
@@ -287,9 +286,7 @@ TEST(Simulation, TimeStepBoundsTheStrainOfAStep) {
 // the middle: positions and velocities) is refused, not continued
 TEST(Simulation, DamagedCheckpointIsRefused) {
   const RunConfig b = small("demShearDamaged");
-  Simulation killed(b);
-  killed.initialise();
-  killed.run(false, long(std::llround(b.checkpointStrain / (b.gammaDotHat * killed.timeStep()))));
+  killedAt(b, b.checkpointStrain);
   const std::string path = b.output + "/checkpoint.bin";
   {
     std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
@@ -298,11 +295,6 @@ TEST(Simulation, DamagedCheckpointIsRefused) {
     f.seekp(size / 2);
     for (int k = 0; k < 16; ++k) f.put(char(0x5a));
   }
-  Simulation s(b);
-  try {
-    s.restart(path);
-    FAIL() << "a damaged checkpoint was continued";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("the checksum does not match"), std::string::npos) << e.what();
-  }
+  const std::string e = restartRefusal(b, path);
+  EXPECT_NE(e.find("the checksum does not match"), std::string::npos) << "a damaged checkpoint: " << e;
 }
