@@ -39,6 +39,19 @@ bad_input(aboveMaxPacking "needs 0 <= alpha.particles < 0.64 .*set aboveMaxPacki
           "nuFluid 1e-6," -phiRange "(0.5 0.7)")
 bad_input(missingSolidFraction "solid fraction field 'alpha.solid'" NessSun
           "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, phiField alpha.solid," -readAlpha)
+# phiField naming a field of another class (registered, or a file) or with
+# dimensions: named as such, not reported as a missing file
+bad_input(solidFractionIsAVector "phiField U .*names a volVectorField .*must be a volScalarField" NessSun
+          "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, phiField U," -readAlpha)
+add_test(NAME openfoam.badInput.solidFractionFileOfAnotherClass
+         COMMAND ${check} --derive U Ucopy "s/object +U;/object Ucopy;/"
+                 --expect-fail "0/Ucopy.? holds a volVectorField: the solid fraction must be a volScalarField"
+                 NessSun "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, phiField Ucopy," -readAlpha)
+add_test(NAME openfoam.badInput.solidFractionWithDimensions
+         COMMAND ${check} --derive alpha.particles alpha.dim
+                 "s/object +alpha.particles;/object alpha.dim;/; s/dimensions +\\[0 0 0 0 0 0 0\\]/dimensions [0 2 -1 0 0 0 0]/"
+                 --expect-fail "phiField alpha.dim .* has dimensions \\[0 2 -1 0 0 0 0\\]: a solid fraction is dimensionless"
+                 NessSun "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, phiField alpha.dim," -readAlpha)
 bad_input(solidFractionNamedPhi "phiField cannot be 'phi'" NessSun
           "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, phiField phi,")
 bad_input(misspeltOptionalKeyword "Unknown keyword 'phiCC' in dictionary .*NessSunCoeffs.* \\(line 5\\)\\. Allowed for NessSun: .* phiC phiField" NessSun

@@ -93,6 +93,17 @@ Foam::viscosityModels::suspensionViscosityModel::solidFraction() const
 
     if (!mesh.foundObject<volScalarField>(phiFieldName_))
     {
+        if (mesh.foundObject<regIOobject>(phiFieldName_))
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << "phiField " << phiFieldName_ << " (in " << coeffs_.name()
+                << ") names a "
+                << mesh.lookupObject<regIOobject>(phiFieldName_).type()
+                << " the case has registered: the solid fraction must be"
+                << " a volScalarField" << nl
+                << exit(FatalIOError);
+        }
+
         IOobject io
         (
             phiFieldName_,
@@ -102,8 +113,17 @@ Foam::viscosityModels::suspensionViscosityModel::solidFraction() const
             IOobject::AUTO_WRITE
         );
 
-        if (!io.typeHeaderOk<volScalarField>(true))
+        if (!io.typeHeaderOk<volScalarField>(true, true, false))
         {
+            if (io.typeHeaderOk<volScalarField>(false))
+            {
+                FatalIOErrorInFunction(coeffs_)
+                    << "phiField " << phiFieldName_ << " (in "
+                    << coeffs_.name() << "): " << io.objectPath()
+                    << " holds a " << io.headerClassName()
+                    << ": the solid fraction must be a volScalarField" << nl
+                    << exit(FatalIOError);
+            }
             FatalIOErrorInFunction(coeffs_)
                 << "The solid fraction field '" << phiFieldName_
                 << "' (keyword phiField in " << coeffs_.name()
