@@ -11,6 +11,15 @@ target_link_libraries(rheologyTests PRIVATE rheology GTest::gtest_main)
 target_compile_definitions(rheologyTests PRIVATE SVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(rheologyTests DISCOVERY_TIMEOUT 60)
 
+# The suspension balance model's algebra and the semi-analytic profiles
+add_executable(migrationTests
+  suspensionMigration/MigrationLawTest.cpp
+  semiAnalytic/ChannelMigrationProfileTest.cpp)
+target_link_libraries(migrationTests PRIVATE rheology GTest::gtest_main)
+target_include_directories(migrationTests PRIVATE ${PROJECT_SOURCE_DIR}/src/suspensionMigration
+                           ${PROJECT_SOURCE_DIR}/src/semiAnalytic)
+gtest_discover_tests(migrationTests DISCOVERY_TIMEOUT 60)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/demShear/CMakeLists.txt AND TARGET demShearCore)
   add_subdirectory(demShear)
 endif()

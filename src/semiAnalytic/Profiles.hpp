@@ -128,6 +128,98 @@ class TaylorCouetteProfile {
   double tauY_ = 0.0, tauInner_ = 0.0;
 };
 
+/// Steady shear-induced migration in the plane channel of ChannelProfile,
+/// by the suspension balance model (src/suspensionMigration): at steady
+/// state the gradient-direction particle stress is uniform across the gap,
+/// so P(phi(s), gammaDot(s)) = P0 everywhere, while the momentum balance
+/// gives sigma_xy = rho G s. With sigma = mu(K) P the two fix the state at
+/// each s: mu(K) = rho G s/P0 gives K, K = (etaHat gHat + alphaK gHat^2)/PHat0
+/// gives gHat, and P(phi, gHat) = P0 gives phi. Where rho G s < mu(0) P0 the
+/// material is a plug at rest relative to itself, with PQS(phi) = P0. P0 is
+/// set by the mean solid fraction. Independent of lambda2, lambda3, the
+/// mobility and the hindrance, and of any mesh or transport scheme.
+class ChannelMigrationProfile {
+ public:
+  ChannelMigrationProfile(const NessSunLaw& law, double phiMean, double G, double h)
+      : law_(law), G_(G), h_(h) {
+    if (!(phiMean > 0.0 && phiMean < 1.0)) throw std::invalid_argument("ChannelMigrationProfile: phi in (0, 1)");
+    // the mean phi grows with P0: bisect in ln P0 between bracketing values
+    double lo = 1e-12, hi = 1e-12;
+    while (meanPhi(hi) < phiMean) {
+      hi *= 4.0;
+      if (hi > 1e12) throw std::runtime_error("ChannelMigrationProfile: no particle pressure gives this mean phi");
+    }
+    for (int it = 0; it < 200 && hi / lo > 1 + 1e-14; ++it) {
+      const double m = std::sqrt(lo * hi);
+      (meanPhi(m) < phiMean ? lo : hi) = m;
+    }
+    PHat0_ = std::sqrt(lo * hi);
+  }
+
+  double pressure() const { return PHat0_ * law_.stressScale(); }  ///< P0 [Pa]
+  /// half-width of the plug [m]: rho G s < mu(0) P0
+  double plugHalfWidth() const { return std::min(h_, mu0() * pressure() / (law_.material().rho * G_)); }
+  /// gammaDot [1/s] at distance s from the centreline
+  double shearRateAt(double s) const { return gHat(s, PHat0_) / law_.timeScale(); }
+  /// phi at y in [0, 2h]
+  double solidFraction(double y) const { return phiAt(std::fabs(y - h_), PHat0_); }
+  /// U at y in [0, 2h] (no slip at the walls)
+  double velocity(double y) const {
+    const double s0 = std::max(std::fabs(y - h_), plugHalfWidth());
+    return integrate([this](double s) { return shearRateAt(s); }, s0, h_);
+  }
+
+ private:
+  double mu0() const { return stressRatio(law_.coefficients().stressRatio, 0.0).mu; }
+
+  /// gHat at s for a pressure PHat0 (0 in the plug)
+  double gHat(double s, double PHat0) const {
+    const double mu = law_.material().rho * G_ * s / (PHat0 * law_.stressScale());
+    const StressRatioParams& sr = law_.coefficients().stressRatio;
+    if (mu <= mu0()) return 0.0;
+    double klo = 0.0, khi = 1.0;
+    while (stressRatio(sr, khi).mu < mu) {
+      khi *= 4.0;
+      if (khi > 1e30) throw std::runtime_error("ChannelMigrationProfile: the stress ratio law cannot reach this shear/pressure ratio");
+    }
+    for (int it = 0; it < 200 && khi - klo > 1e-15 * khi; ++it) {
+      const double m = 0.5 * (klo + khi);
+      (stressRatio(sr, m).mu < mu ? klo : khi) = m;
+    }
+    const double K = 0.5 * (klo + khi), eta = law_.etaHat(), aK = sr.alphaK;
+    if (aK <= 0.0) return K * PHat0 / eta;
+    // aK g^2 + eta g - K P = 0, the positive root without cancellation
+    const double disc = std::sqrt(eta * eta + 4.0 * aK * K * PHat0);
+    return 2.0 * K * PHat0 / (eta + disc);
+  }
+
+  /// phi with PHat(phi, gHat(s)) = PHat0 (P grows with phi at fixed rate)
+  double phiAt(double s, double PHat0) const {
+    const double g = gHat(s, PHat0);
+    const NessSunCoefficients& c = law_.coefficients();
+    const double eta = law_.etaHat();
+    auto P = [&](double phi) { return evaluateNessSun(c, phi, std::max(g, 1e-300), eta).PHat; };
+    double lo = 0.0, hi = 0.999999;
+    if (P(lo) >= PHat0) return 0.0;  // the law's P does not vanish at phi -> 0
+    if (P(hi) <= PHat0) return hi;
+    for (int it = 0; it < 200 && hi - lo > 1e-15; ++it) {
+      const double m = 0.5 * (lo + hi);
+      (P(m) < PHat0 ? lo : hi) = m;
+    }
+    return 0.5 * (lo + hi);
+  }
+
+  double meanPhi(double PHat0) const {
+    const double sy = std::min(h_, mu0() * PHat0 * law_.stressScale() / (law_.material().rho * G_));
+    const double plug = sy > 0.0 ? phiAt(0.0, PHat0) * sy : 0.0;
+    return (plug + integrate([&](double s) { return phiAt(s, PHat0); }, sy, h_, 32)) / h_;
+  }
+
+  const NessSunLaw& law_;
+  double G_, h_;
+  double PHat0_ = 0.0;
+};
+
 }  // namespace suspension
 
 #endif

@@ -5,6 +5,9 @@
 //       [--foam-y Y --foam-u U --foam-tau TAU --csv out.csv --tol-u 0.01 --tol-tau 0.01]
 //   suspensionProfiles couette --coeffs C --phi 0.6 --U 0.1 --H 5e-3 [...]
 //   suspensionProfiles taylorCouette --coeffs C --phi 0.6 --Ri 0.01 --Ro 0.03 --omega 10 [...]
+//   suspensionProfiles channelMigration --coeffs C --phi 0.55 --G 2.3 --h 5e-3
+//       [--foam-y Y --foam-u U --foam-phi PHI --csv out.csv --tol-u 0.01 --tol-phi 0.01]
+//       (the steady state of shear-induced migration, --phi the mean)
 //
 // C is constant/transportProperties as `foamDictionary -expand` prints it
 // (so #include'd coefficient files count); its NessSunCoeffs are used.
@@ -105,6 +108,52 @@ int compare(const Comparison& c, const std::function<double(double)>& exact, dou
   return ok ? 0 : 1;
 }
 
+// channelMigration: the relative L2 errors of OpenFOAM's phi and U (cell
+// values at the cell centres' y) against the steady migration profile
+int compareMigration(const Comparison& c, const std::string& foamPhi, double tolPhi,
+                     const ChannelMigrationProfile& p) {
+  if (c.foamY.empty() || c.foamU.empty() || foamPhi.empty()) return 0;
+  const auto y = foamComponent(readText(c.foamY), 1);
+  const auto u = foamComponent(readText(c.foamU), 0);
+  const auto phi = foamNumbers(readText(foamPhi));
+  if (y.size() != u.size() || y.size() != phi.size()) {
+    std::cerr << "suspensionProfiles: " << y.size() << " positions, " << u.size() << " velocities and "
+              << phi.size() << " solid fractions\n";
+    return 2;
+  }
+  std::vector<size_t> order(y.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return y[a] < y[b]; });
+  double nu = 0, du = 0, np = 0, dp = 0;
+  std::FILE* out = c.csv.empty() ? nullptr : std::fopen((c.csv + ".tmp").c_str(), "w");
+  if (out) std::fprintf(out, "y,phi_openfoam,phi_semianalytic,U_openfoam,U_semianalytic\n");
+  for (size_t k : order) {
+    const double ue = p.velocity(y[k]), pe = p.solidFraction(y[k]);
+    nu += (u[k] - ue) * (u[k] - ue);
+    du += ue * ue;
+    np += (phi[k] - pe) * (phi[k] - pe);
+    dp += pe * pe;
+    if (out) std::fprintf(out, "%.10g,%.10g,%.10g,%.10g,%.10g\n", y[k], phi[k], pe, u[k], ue);
+  }
+  if (out) {
+    std::fclose(out);
+    std::rename((c.csv + ".tmp").c_str(), c.csv.c_str());
+  }
+  const double errU = std::sqrt(nu / du), errPhi = std::sqrt(np / dp);
+  std::printf("solid fraction profile: relative L2 error %.3e over %zu cells\n", errPhi, y.size());
+  std::printf("velocity profile: relative L2 error %.3e over %zu cells\n", errU, y.size());
+  bool ok = true;
+  if (tolPhi >= 0 && !(errPhi <= tolPhi)) {
+    std::printf("FAIL: solid fraction error %.3e above tolerance %.3e\n", errPhi, tolPhi);
+    ok = false;
+  }
+  if (c.tolU >= 0 && !(errU <= c.tolU)) {
+    std::printf("FAIL: velocity error %.3e above tolerance %.3e\n", errU, c.tolU);
+    ok = false;
+  }
+  return ok ? 0 : 1;
+}
+
 void describe(const NessSunLaw& law, double phi, double gammaDot, const char* where) {
   const NessSunState s = law.state(phi, gammaDot);
   std::printf("%s: gammaDot %.4g 1/s, gammaDotHat %.3g, St %.3g, regime %s, fluid share %.2f\n",
@@ -151,6 +200,16 @@ int main(int argc, char** argv) {
   tc->add_option("--Ro", Ro, "outer radius [m]")->required()->check(CLI::PositiveNumber);
   tc->add_option("--omega", omega, "inner angular velocity [rad/s]")->required()->check(CLI::PositiveNumber);
 
+  std::string foamPhi;
+  double tolPhi = -1.0;
+  CLI::App* mi = app.add_subcommand("channelMigration",
+                                    "steady shear-induced migration in the channel (suspension balance model), --phi the mean");
+  common(mi);
+  mi->add_option("--G", G, "kinematic pressure gradient [m/s^2]")->required()->check(CLI::PositiveNumber);
+  mi->add_option("--h", h, "channel half-width [m]")->required()->check(CLI::PositiveNumber);
+  mi->add_option("--foam-phi", foamPhi, "OpenFOAM solid fraction (foamDictionary -value of the phi field)");
+  mi->add_option("--tol-phi", tolPhi, "fail above this relative L2 solid fraction error");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -165,6 +224,15 @@ int main(int argc, char** argv) {
                   100.0 * p.plugHalfWidth() / h);
       describe(law, phi, p.shearRateAt(h), "at the wall");
       return compare(cmp, [&](double y) { return p.velocity(y); }, p.wallShearStress(), rho, "y", 0);
+    }
+    if (mi->parsed()) {
+      const ChannelMigrationProfile p(law, phi, G, h);
+      std::printf("channelMigration: mean phi %.4g, steady particle pressure P0 %.6g Pa, plug half-width %.4g m (%.1f%% of h)\n",
+                  phi, p.pressure(), p.plugHalfWidth(), 100.0 * p.plugHalfWidth() / h);
+      std::printf("  phi: centre %.5f, wall %.5f (phiC %.4g); U centre %.6g m/s\n", p.solidFraction(h),
+                  p.solidFraction(0.0), law.coefficients().phiC, p.velocity(h));
+      describe(law, p.solidFraction(0.0), p.shearRateAt(h), "at the wall");
+      return compareMigration(cmp, foamPhi, tolPhi, p);
     }
     if (co->parsed()) {
       const double gd = Uw / H;

@@ -22,6 +22,8 @@ namespace Foam
 namespace viscosityModels
 {
     defineTypeNameAndDebug(NessSun, 0);
+    defineTypeNameAndDebug(NessSunInstance, 0);
+    const word NessSunInstance::registryName("NessSunInstance");
 
     addToRunTimeSelectionTable
     (
@@ -206,6 +208,78 @@ Foam::viscosityModels::NessSun::NessSun
 {
     read(viscosityProperties);
     calcNu();
+    instance_.reset
+    (
+        new NessSunInstance
+        (
+            IOobject
+            (
+                NessSunInstance::registryName,
+                U.mesh().time().timeName(),
+                U.mesh(),
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                true
+            ),
+            *this
+        )
+    );
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::viscosityModels::NessSun::particlePressure
+(
+    volScalarField& P,
+    volScalarField& dPdPhi,
+    const scalar dPhi
+) const
+{
+    const volScalarField& alpha = solidFraction();
+    const tmp<volScalarField> tsr(strainRate());
+    const volScalarField& sr = tsr();
+    const suspension::NessSunCoefficients& c = law_.coefficients();
+    const scalar t0 = law_.timeScale();
+    const scalar etaHat = law_.etaHat();
+    const scalar stressScale = law_.stressScale();
+
+    auto PHat = [&](const scalar a, const scalar gHat)
+    {
+        return suspension::evaluateNessSun(c, a, gHat, etaHat).PHat;
+    };
+    // The secants stay on phi's side of phiC (h at most half the distance):
+    // just above phiC, PQS ~ x^(2/3) is far steeper than a secant across
+    // phiC would say, and a Newton step on too small a slope overshoots
+    auto eval = [&](const scalar a, const scalar gd, scalar& p, scalar& dp)
+    {
+        const scalar gHat = max(effectiveShearRate(gd)*t0, gammaDotHatFloor);
+        const scalar x = mag(a - c.phiC);
+        const scalar h = x > 0 ? min(dPhi, 0.5*x) : dPhi;
+        const scalar p0 = PHat(a, gHat);
+        const scalar up = (PHat(a + h, gHat) - p0)/h;
+        const scalar down = a > h ? (p0 - PHat(a - h, gHat))/h : up;
+        p = p0*stressScale;
+        dp = max(max(up, down), scalar(0))*stressScale;
+    };
+
+    scalarField& PI = P.primitiveFieldRef();
+    scalarField& dPI = dPdPhi.primitiveFieldRef();
+    forAll(alpha, celli)
+    {
+        eval(alpha[celli], sr[celli], PI[celli], dPI[celli]);
+    }
+    forAll(alpha.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& ap = alpha.boundaryField()[patchi];
+        const fvPatchScalarField& srp = sr.boundaryField()[patchi];
+        fvPatchScalarField& Pp = P.boundaryFieldRef()[patchi];
+        fvPatchScalarField& dPp = dPdPhi.boundaryFieldRef()[patchi];
+        forAll(ap, facei)
+        {
+            eval(ap[facei], srp[facei], Pp[facei], dPp[facei]);
+        }
+    }
 }
 
 

@@ -93,6 +93,48 @@ namespace Foam
 namespace viscosityModels
 {
 
+class NessSun;
+
+/*---------------------------------------------------------------------------*\
+                       Class NessSunInstance Declaration
+\*---------------------------------------------------------------------------*/
+
+//- How other parts of a case find the NessSun model in use: the model
+//  registers one of these, named NessSunInstance::registryName, on its
+//  mesh. The suspensionMigration function object takes the material and the
+//  law from it, so a case states its coefficients once (transportProperties).
+class NessSunInstance
+:
+    public regIOobject
+{
+    const NessSun& model_;
+
+public:
+
+    TypeName("NessSunInstance");
+
+    //- The name it is registered under
+    static const word registryName;
+
+    NessSunInstance(const IOobject& io, const NessSun& model)
+    :
+        regIOobject(io),
+        model_(model)
+    {}
+
+    const NessSun& model() const
+    {
+        return model_;
+    }
+
+    //- Nothing to write: the model's dictionary is the case's
+    virtual bool writeData(Ostream&) const
+    {
+        return true;
+    }
+};
+
+
 /*---------------------------------------------------------------------------*\
                            Class NessSun Declaration
 \*---------------------------------------------------------------------------*/
@@ -105,6 +147,9 @@ class NessSun
 
         //- The law, for this material
         suspension::NessSunLaw law_;
+
+        //- Registered so that function objects find the model
+        autoPtr<NessSunInstance> instance_;
 
         //- Extra output fields (when writeFields)
         tmp<volScalarField> particlePressure_;
@@ -153,6 +198,25 @@ public:
         {
             return law_;
         }
+
+        //- The solid fraction field the model reads
+        const volScalarField& solidFractionField() const
+        {
+            return solidFraction();
+        }
+
+        //- The particle pressure P [Pa] of the law at the current solid
+        //  fraction and strain rate (the one the viscosity uses, with
+        //  shearRateMin), in the cells and on the boundary faces; and
+        //  dP/dphi at fixed strain rate [Pa], as the larger of the two
+        //  one-sided secants over dPhi or half the distance to phiC, whichever
+        //  is smaller (the slope of PQS grows without bound at phiC)
+        void particlePressure
+        (
+            volScalarField& P,
+            volScalarField& dPdPhi,
+            const scalar dPhi = 1e-4
+        ) const;
 };
 
 

@@ -1,0 +1,563 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | suspensionMigration: shear-induced migration of
+   \\    /   O peration     | dense non-Brownian suspensions
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    GPL-3.0-or-later, as OpenFOAM.
+
+\*---------------------------------------------------------------------------*/
+
+#include "suspensionMigration.H"
+#include "NessSun.H"
+#include "fvm.H"
+#include "fvc.H"
+#include "linear.H"
+#include "convectionScheme.H"
+#include "IStringStream.H"
+#include "calculatedFvPatchFields.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(suspensionMigration, 0);
+    addToRunTimeSelectionTable
+    (
+        functionObject,
+        suspensionMigration,
+        dictionary
+    );
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+const Foam::viscosityModels::NessSun&
+Foam::functionObjects::suspensionMigration::model() const
+{
+    const auto* inst =
+        mesh_.findObject<viscosityModels::NessSunInstance>
+        (
+            viscosityModels::NessSunInstance::registryName
+        );
+    if (!inst)
+    {
+        word has("no transportModel");
+        const auto* tp = mesh_.findObject<IOdictionary>("transportProperties");
+        if (tp)
+        {
+            has = "transportModel "
+                + tp->getOrDefault<word>("transportModel", "(none)");
+        }
+        FatalErrorInFunction
+            << type() << " " << name() << ": the case's viscosity model must"
+            << " be NessSun (transportModel NessSun; in"
+            << " constant/transportProperties): the migration takes d, rho,"
+            << " nuFluid and the particle pressure from NessSunCoeffs." << nl
+            << "    This case has " << has << "." << nl
+            << exit(FatalError);
+    }
+    return inst->model();
+}
+
+
+Foam::scalar Foam::functionObjects::suspensionMigration::readBounded
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const scalar lo,
+    const scalar hi,
+    const bool loOpen,
+    const bool hiOpen
+) const
+{
+    const entry* e = dict.findEntry(key, keyType::LITERAL);
+    if (!e)
+    {
+        return deflt;
+    }
+    const scalar v = readScalar(e->stream());
+    const bool below = loOpen ? !(v > lo) : !(v >= lo);
+    const bool above = hiOpen ? !(v < hi) : !(v <= hi);
+    if (below || above)
+    {
+        FatalIOErrorInFunction(e->stream())
+            << "Entry '" << key << "' = " << v << " in " << dict.name()
+            << " is out of range." << nl << "    Allowed: " << key << " in "
+            << (loOpen ? "(" : "[") << lo << ", ";
+        if (hi < VGREAT)
+        {
+            FatalIOError << hi;
+        }
+        else
+        {
+            FatalIOError << "inf";
+        }
+        FatalIOError << (hiOpen ? ")" : "]") << " (default " << deflt << ")"
+            << exit(FatalIOError);
+    }
+    return v;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::suspensionMigration::suspensionMigration
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    phiFieldName_("alpha.particles"),
+    lambda2_(0.8),
+    lambda3_(0.5),
+    hindrance_(suspension::Hindrance::RichardsonZaki),
+    hindranceExponent_(5.1),
+    phiMax_(0.64),
+    writeFields_(false),
+    nCorrectors_(20),
+    tolerance_(1e-9),
+    maxDeltaPhi_(0.02),
+    deltaT_(0),
+    solidVolume0_(-1)
+{
+    read(dict);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::suspensionMigration::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+
+    // Every keyword must be one this object or every function object reads
+    static const wordList own
+    ({
+        "phiField", "lambda2", "lambda3", "hindrance", "hindranceExponent",
+        "phiMax", "writeFields", "nCorrectors", "tolerance", "maxDeltaPhi",
+        "deltaT"
+    });
+    static const wordList common
+    ({
+        "type", "libs", "enabled", "log", "region", "timeStart", "timeEnd",
+        "executeControl", "executeInterval", "writeControl", "writeInterval"
+    });
+    for (const entry& e : dict)
+    {
+        if (!own.found(e.keyword()) && !common.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown keyword '" << e.keyword() << "' in " << dict.name()
+                << " (line " << e.startLineNumber() << "). Allowed for "
+                << type() << ": " << flatOutput(own) << " and the common "
+                << flatOutput(common) << nl << exit(FatalIOError);
+        }
+    }
+
+    phiFieldName_ = dict.getOrDefault<word>("phiField", "alpha.particles");
+    lambda2_ = readBounded(dict, "lambda2", 0.8, 0, 1, true, false);
+    lambda3_ = readBounded(dict, "lambda3", 0.5, 0, 1, true, false);
+    hindranceExponent_ =
+        readBounded(dict, "hindranceExponent", 5.1, 0, VGREAT, false, false);
+    phiMax_ = readBounded(dict, "phiMax", 0.64, 0, 1, true, true);
+    writeFields_ = dict.getOrDefault<Switch>("writeFields", false);
+    nCorrectors_ = label
+    (
+        readBounded(dict, "nCorrectors", 20, 1, VGREAT, false, false)
+    );
+    tolerance_ = readBounded(dict, "tolerance", 1e-9, 0, 1, true, false);
+    maxDeltaPhi_ = readBounded(dict, "maxDeltaPhi", 0.02, 0, 1, true, false);
+    deltaT_ = readBounded(dict, "deltaT", 0, 0, VGREAT, false, false);
+
+    const word h(dict.getOrDefault<word>("hindrance", "RichardsonZaki"));
+    if (h == "RichardsonZaki")
+    {
+        hindrance_ = suspension::Hindrance::RichardsonZaki;
+    }
+    else if (h == "MorrisBoulay")
+    {
+        hindrance_ = suspension::Hindrance::MorrisBoulay;
+    }
+    else
+    {
+        FatalIOErrorInFunction(dict.findEntry("hindrance")->stream())
+            << "Unknown hindrance " << h << " in " << dict.name() << nl
+            << "    Allowed: RichardsonZaki ((1 - phi)^n, default),"
+            << " MorrisBoulay ((1 - phi/phiMax)(1 - phi)^(n - 1))"
+            << exit(FatalIOError);
+    }
+
+    // the initial phi must lie below phiMax (checked here when the field
+    // exists already, else at the first step)
+    const auto* alphaPtr = mesh_.findObject<volScalarField>(phiFieldName_);
+    if (alphaPtr)
+    {
+        const scalar top = gMax(alphaPtr->primitiveField());
+        if (!(top < phiMax_))
+        {
+            const entry* e = dict.findEntry("phiMax", keyType::LITERAL);
+            FatalIOErrorInFunction(e ? e->stream() : dict)
+                << "phiMax " << phiMax_ << " in " << dict.name()
+                << " is not above the solid fraction " << phiFieldName_
+                << " = " << top << " of the case: phiMax bounds phi from"
+                << " above, so it must exceed the initial field everywhere"
+                << exit(FatalIOError);
+        }
+    }
+
+    if (writeFields_ && !particleStress_.valid())
+    {
+        particleStress_.reset
+        (
+            new volSymmTensorField
+            (
+                IOobject
+                (
+                    "particleStress", time_.timeName(), mesh_,
+                    IOobject::NO_READ, IOobject::AUTO_WRITE
+                ),
+                mesh_,
+                dimensionedSymmTensor(dimPressure, Zero)
+            )
+        );
+        particleFlux_.reset
+        (
+            new volVectorField
+            (
+                IOobject
+                (
+                    "particleFlux", time_.timeName(), mesh_,
+                    IOobject::NO_READ, IOobject::AUTO_WRITE
+                ),
+                mesh_,
+                dimensionedVector(dimVelocity, Zero)
+            )
+        );
+    }
+
+    Info<< type() << " " << name() << ": phiField " << phiFieldName_
+        << ", lambda2 " << lambda2_ << ", lambda3 " << lambda3_
+        << ", hindrance " << h << " (n " << hindranceExponent_ << ")"
+        << ", phiMax " << phiMax_ << endl;
+    return true;
+}
+
+
+bool Foam::functionObjects::suspensionMigration::execute()
+{
+    const viscosityModels::NessSun& law = model();
+    if (law.solidFractionField().name() != phiFieldName_)
+    {
+        FatalErrorInFunction
+            << type() << " " << name() << " moves phiField " << phiFieldName_
+            << " but the NessSun model reads "
+            << law.solidFractionField().name()
+            << ": give both the same phiField" << exit(FatalError);
+    }
+    volScalarField& alpha = lookupObjectRef<volScalarField>(phiFieldName_);
+    const surfaceScalarField& F = lookupObject<surfaceScalarField>("phi");
+    const volVectorField& U = lookupObject<volVectorField>("U");
+
+    if (solidVolume0_ < 0)
+    {
+        const scalar top = gMax(alpha.primitiveField());
+        if (!(top < phiMax_))
+        {
+            FatalErrorInFunction
+                << "phiMax " << phiMax_ << " of " << type() << " " << name()
+                << " is not above the solid fraction " << phiFieldName_
+                << " = " << top << " of the case" << exit(FatalError);
+        }
+        solidVolume0_ = gSum(alpha.primitiveField()*mesh_.V().field());
+    }
+
+    auto scratch = [&](const word& n, const dimensionSet& dims)
+    {
+        return IOobject
+        (
+            n, time_.timeName(), mesh_, IOobject::NO_READ,
+            IOobject::NO_WRITE, false
+        );
+    };
+    const word calc(calculatedFvPatchScalarField::typeName);
+
+    // A = 3 Q/(1 + lambda2 + lambda3) of the local shear frame (U is fixed
+    // over the step)
+    volSymmTensorField A
+    (
+        scratch("migrationAnisotropy", dimless), mesh_,
+        dimensionedSymmTensor(dimless, Zero), calc
+    );
+    {
+        const tmp<volTensorField> tgradU(fvc::grad(U));
+        const volTensorField& gradU = tgradU();
+        forAll(A, celli)
+        {
+            const tensor& T = gradU[celli];  // T_ij = d_i U_j = L_ji
+            const suspension::Mat L
+            {{
+                {{T.xx(), T.yx(), T.zx()}},
+                {{T.xy(), T.yy(), T.zy()}},
+                {{T.xz(), T.yz(), T.zz()}}
+            }};
+            const suspension::Mat a = suspension::normalisedAnisotropy
+            (
+                suspension::shearFrame(L), lambda2_, lambda3_
+            );
+            A[celli] = symmTensor
+            (
+                a[0][0], a[0][1], a[0][2], a[1][1], a[1][2], a[2][2]
+            );
+        }
+        forAll(A.boundaryField(), patchi)
+        {
+            fvPatchSymmTensorField& Ap = A.boundaryFieldRef()[patchi];
+            Ap = Ap.patchInternalField();
+        }
+        A.correctBoundaryConditions();
+    }
+    const surfaceVectorField nHat(mesh_.Sf()/mesh_.magSf());
+    const surfaceSymmTensorField Af(linearInterpolate(A));
+    const surfaceVectorField ASf(mesh_.Sf() & Af);
+    const surfaceScalarField ASn(ASf & nHat);  // n.A.n |S|
+    const surfaceScalarField divAS(linearInterpolate(fvc::surfaceIntegrate(ASf)) & mesh_.Sf());
+
+    const scalar a = 0.5*law.law().material().d;
+    const dimensionedScalar mobility
+    (
+        "mobility", dimVolume*dimTime/dimMass,
+        2*a*a/(9*law.law().material().etaF)
+    );
+    auto fOf = [&](const scalar p)
+    {
+        return suspension::hindrance
+        (
+            hindrance_, p, hindranceExponent_, phiMax_
+        );
+    };
+
+    volScalarField P
+    (
+        scratch("migrationPressure", dimPressure), mesh_,
+        dimensionedScalar(dimPressure, Zero), calc
+    );
+    volScalarField dPdPhi
+    (
+        scratch("migrationPressureSlope", dimPressure), mesh_,
+        dimensionedScalar(dimPressure, Zero), calc
+    );
+    volScalarField f
+    (
+        scratch("migrationHindrance", dimless), mesh_,
+        dimensionedScalar(dimless, Zero), calc
+    );
+    surfaceScalarField J
+    (
+        scratch("migrationFlux", dimless),
+        mesh_, dimensionedScalar(dimVolume/dimTime, Zero)
+    );
+    surfaceScalarField K
+    (
+        scratch("Kmigration", dimless),
+        mesh_, dimensionedScalar(dimArea/dimTime, Zero)
+    );
+
+    // The migration flux j_f [m3/s] at the current alpha (the strain rate of
+    // the flow just solved), and K_f = M_f n.A_f.n of its normal part
+    // -K_f snGrad(P) |S_f|
+    auto fluxes = [&]()
+    {
+        law.particlePressure(P, dPdPhi);
+        P.correctBoundaryConditions();
+        dPdPhi.correctBoundaryConditions();
+        forAll(f, celli)
+        {
+            f[celli] = fOf(alpha[celli]);
+        }
+        forAll(f.boundaryField(), patchi)
+        {
+            fvPatchScalarField& fp = f.boundaryFieldRef()[patchi];
+            const fvPatchScalarField& ap = alpha.boundaryField()[patchi];
+            forAll(fp, facei)
+            {
+                fp[facei] = fOf(ap[facei]);
+            }
+        }
+        f.correctBoundaryConditions();
+
+        const surfaceScalarField Mf(mobility*linearInterpolate(f));
+        J = -Mf*
+        (
+            ASn*fvc::snGrad(P)
+          + ((ASf - ASn*nHat) & linearInterpolate(fvc::grad(P)))
+          + linearInterpolate(P)*divAS
+        );
+        // in m2/s per Pa of P', which the Jacobian multiplies in as numbers
+        K = Mf*(ASn/mesh_.magSf())*dimensionedScalar("perPa", dimPressure, 1);
+        // no particle flux through walls, inlets or outlets (coupled
+        // patches carry theirs)
+        forAll(J.boundaryField(), patchi)
+        {
+            if (!J.boundaryField()[patchi].coupled())
+            {
+                J.boundaryFieldRef()[patchi] = 0;
+                K.boundaryFieldRef()[patchi] = 0;
+            }
+        }
+    };
+
+    // Implicit Euler, solved by Newton iterations on the fixed-rate problem
+    // for the change dAlpha of each iteration:
+    //   dAlpha/dt + div(F dAlpha) - laplacian(K, P' dAlpha)
+    //       = -(alphaK - alpha0)/dt - div(F alphaK) - div(j(alphaK))
+    // with P' = dP/dphi in each cell: the laplacian is the exact Jacobian of
+    // the normal flux K_f (P_N - P_P)|S_f|/d (assembled as fvm::laplacian
+    // with its columns scaled by P'), the convection's is upwind. Every
+    // solve conserves the solid volume whatever alphaK is, so the iterates
+    // in between may be limited cell by cell: by maxDeltaPhi, and so that a
+    // cell above phiC does not jump below it (PQS ~ x^(2/3) is concave with
+    // an unbounded slope at phiC, and the branch below is flat). The last
+    // iterate is an unlimited solve.
+    const dimensionedScalar rDeltaT
+    (
+        "rDeltaT", dimless/dimTime,
+        1.0/(deltaT_ > 0 ? deltaT_ : time_.deltaTValue())
+    );
+    const scalar phiC = law.law().coefficients().phiC;
+    const volScalarField alpha0("alpha0", alpha);
+    volScalarField dAlpha("dAlpha", alpha);
+    const word lapScheme("laplacian(Kmigration,dAlpha)");
+    const word divScheme("div(phi," + phiFieldName_ + ")");
+    IStringStream upwindStream("Gauss upwind");
+    const tmp<fv::convectionScheme<scalar>> upwind
+    (
+        fv::convectionScheme<scalar>::New(mesh_, F, upwindStream)
+    );
+    label iter = 0;
+    scalar change = GREAT;
+    while (iter < nCorrectors_)
+    {
+        ++iter;
+        fluxes();
+        const volScalarField alphaK("alphaK", alpha);
+        dAlpha.primitiveFieldRef() = 0;
+        dAlpha.correctBoundaryConditions();
+
+        fvScalarMatrix jac(fvm::laplacian(K, dAlpha, lapScheme));
+        {
+            const labelUList& own = mesh_.owner();
+            const labelUList& nei = mesh_.neighbour();
+            const scalarField& dP = dPdPhi.primitiveField();
+            scalarField& lower = jac.lower();  // first: a copy of upper
+            scalarField& upper = jac.upper();
+            forAll(upper, facei)
+            {
+                upper[facei] *= dP[nei[facei]];
+                lower[facei] *= dP[own[facei]];
+            }
+            jac.diag() *= dP;
+            forAll(mesh_.boundary(), patchi)
+            {
+                const labelUList& fc = mesh_.boundary()[patchi].faceCells();
+                scalarField& ic = jac.internalCoeffs()[patchi];
+                scalarField& bc = jac.boundaryCoeffs()[patchi];
+                const fvPatchScalarField& dPp = dPdPhi.boundaryField()[patchi];
+                const scalarField dPn
+                (
+                    dPp.coupled() ? dPp.patchNeighbourField() : tmp<scalarField>(dPp)
+                );
+                forAll(ic, i)
+                {
+                    ic[i] *= dP[fc[i]];
+                    bc[i] *= dPn[i];
+                }
+            }
+        }
+
+        fvScalarMatrix eqn
+        (
+            fvm::Sp(rDeltaT, dAlpha)
+          + upwind().fvmDiv(F, dAlpha)
+          - jac
+         ==
+          - rDeltaT*(alphaK - alpha0)
+          - fvc::div(F, alphaK, divScheme)
+          - fvc::div(J)
+        );
+        eqn.solve(mesh_.solverDict(phiFieldName_));
+
+        change = gMax(mag(dAlpha.primitiveField())());
+        scalarField& aI = alpha.primitiveFieldRef();
+        const bool last = change <= tolerance_ || iter == nCorrectors_;
+        forAll(aI, celli)
+        {
+            const scalar old = alphaK[celli];
+            scalar v = old + dAlpha[celli];
+            if (!last)
+            {
+                v = min(max(v, old - maxDeltaPhi_), old + maxDeltaPhi_);
+                if (old > phiC && v < phiC)
+                {
+                    v = phiC + 0.1*(old - phiC);
+                }
+            }
+            aI[celli] = v;
+        }
+        alpha.correctBoundaryConditions();
+        if (last)
+        {
+            break;
+        }
+    }
+
+    const scalar lo = gMin(alpha.primitiveField());
+    const scalar hi = gMax(alpha.primitiveField());
+    const scalar solid = gSum(alpha.primitiveField()*mesh_.V().field());
+    Log << type() << " " << name() << ": " << iter << " iterations (last"
+        << " change " << change << "), " << phiFieldName_ << " min " << lo
+        << " max " << hi << ", solid volume " << solid << " m3 (drift "
+        << (solid - solidVolume0_)/max(solidVolume0_, VSMALL) << ")" << endl;
+    if (change > tolerance_)
+    {
+        WarningInFunction
+            << type() << " " << name() << ": not converged in " << iter
+            << " iterations (change " << change << " > tolerance "
+            << tolerance_ << "): a smaller time step helps" << endl;
+    }
+    if (lo < 0 || hi >= phiMax_)
+    {
+        WarningInFunction
+            << phiFieldName_ << " left [0, phiMax = " << phiMax_ << "): min "
+            << lo << ", max " << hi << " (not clipped: a smaller time step"
+            << " or a finer mesh keeps it inside)" << endl;
+    }
+
+    if (writeFields_)
+    {
+        particleStress_.ref() = -P*A;
+        particleFlux_.ref() = fvc::reconstruct(J);
+    }
+    return true;
+}
+
+
+bool Foam::functionObjects::suspensionMigration::write()
+{
+    // phi and the output fields are registered AUTO_WRITE: they are written
+    // at the case's write times, with the case
+    return true;
+}
+
+
+// ************************************************************************* //

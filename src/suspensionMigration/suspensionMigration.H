@@ -1,0 +1,193 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | suspensionMigration: shear-induced migration of
+   \\    /   O peration     | dense non-Brownian suspensions
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    GPL-3.0-or-later, as OpenFOAM.
+
+Class
+    Foam::functionObjects::suspensionMigration
+
+Description
+    Advances the solid fraction of a suspension by the suspension balance
+    model (Nott & Brady 1994, Morris & Boulay 1999), closed by the particle
+    pressure of the Ness & Sun law of the case's NessSun viscosity model:
+
+    \verbatim
+        d phi/dt + div(U phi) = -div(j),   j = M(phi) div(Sigma_p)
+        M(phi)  = 2 a^2 f(phi) / (9 etaF),  a = d/2
+        Sigma_p = -(3 P / (1 + lambda2 + lambda3)) Q
+        Q       = e_f e_f + lambda2 e_g e_g + lambda3 e_v e_v
+    \endverbatim
+
+    P(phi, gammaDot) is the law's own (NessSun::particlePressure), so the
+    SBM needs no normal-stress fit of its own. The flow, gradient and
+    vorticity directions e_f, e_g, e_v come from the velocity gradient
+    (MigrationLaw.hpp): its best rank-one part; where the flow is not a shear
+    (zero gradient, pure extension) Q is isotropic.
+
+    Discretisation, once per time step, after the flow solve (execute()):
+    implicit Euler in phi; the migration flux through each face,
+    j_f = -M_f [(n.A_f.n) snGrad(P) |S_f| + (tangential part of A_f S_f).
+    grad(P)_f + P_f div(A)_f . S_f] with A = 3Q/(1 + lambda2 + lambda3), is
+    taken at the start of the step, and its stiff part, -D grad(phi) with
+    D = M (n.A.n) dP/dphi, is made implicit by deferred correction:
+    \verbatim
+        (phi - phi0)/dt + div(F phi) - laplacian(D, phi)
+            = -div(j(phi0)) - laplacian(D, phi0)
+    \endverbatim
+    The two laplacians cancel when phi stops changing, so the steady state
+    is that of the full flux, while a step may span many diffusion times of
+    the migration ((H/a)^2 strains do not need a Courant-limited step).
+    Every term is a sum of face fluxes and walls carry none, so the solid
+    volume is conserved to the linear solver's tolerance.
+
+    Coupling: phi is the field the NessSun model reads (phiField); the
+    viscosity follows it at the next correct(), phi is written with the case.
+
+Usage
+    In system/controlDict (libsuspensionViscosityModels loaded too):
+    \verbatim
+    functions
+    {
+        migration
+        {
+            type            suspensionMigration;
+            libs            ("libsuspensionMigration.so");
+            // phiField     alpha.particles;
+            // lambda2      0.8;
+            // lambda3      0.5;
+            // hindrance    RichardsonZaki;  // or MorrisBoulay
+            // hindranceExponent 5.1;
+            // phiMax       0.64;
+            // writeFields  false;  // particleStress, particleFlux
+        }
+    }
+    \endverbatim
+    fvSchemes needs div(phi,<phiField>) (e.g. Gauss vanLeer), and fvSolution
+    a solver for <phiField> (a symmetric or asymmetric one, depending on the
+    convection: PBiCGStab works for both).
+
+    \table
+        Property    | Description                                    | Default
+        phiField    | the solid fraction (the NessSun model's)       | alpha.particles
+        lambda2     | gradient-direction normal stress ratio, (0, 1] | 0.8
+        lambda3     | vorticity-direction normal stress ratio, (0, 1]| 0.5
+        hindrance   | RichardsonZaki (1-phi)^n or MorrisBoulay (1-phi/phiMax)(1-phi)^(n-1) | RichardsonZaki
+        hindranceExponent | n, >= 0                                  | 5.1
+        phiMax      | upper bound of phi, (0, 1), above the initial phi | 0.64
+        writeFields | write particleStress [Pa] and particleFlux [m/s] | false
+    \endtable
+    The material (d, rho, nuFluid) and the law come from the case's
+    NessSunCoeffs: the run stops if transportModel is not NessSun.
+
+SourceFiles
+    suspensionMigration.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_suspensionMigration_H
+#define functionObjects_suspensionMigration_H
+
+#include "fvMeshFunctionObject.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "MigrationLaw.hpp"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace viscosityModels
+{
+    class NessSun;
+}
+
+namespace functionObjects
+{
+
+class suspensionMigration
+:
+    public fvMeshFunctionObject
+{
+    // Private Data
+
+        word phiFieldName_;
+        scalar lambda2_;
+        scalar lambda3_;
+        suspension::Hindrance hindrance_;
+        scalar hindranceExponent_;
+        scalar phiMax_;
+        bool writeFields_;
+        label nCorrectors_;
+        scalar tolerance_;
+        scalar maxDeltaPhi_;
+        //- Migration time per call [s] (0: the solver's deltaT); for a
+        //  steady solver (simpleFoam), whose iterations are not time
+        scalar deltaT_;
+
+        //- Solid volume at the first step [m3], for the log's drift
+        scalar solidVolume0_;
+
+        //- Output fields (writeFields)
+        autoPtr<volSymmTensorField> particleStress_;
+        autoPtr<volVectorField> particleFlux_;
+
+
+    // Private Member Functions
+
+        //- The case's NessSun model, or a FatalError saying what it is
+        const viscosityModels::NessSun& model() const;
+
+        //- A scalar keyword in [lo, hi] (open ends as said)
+        scalar readBounded
+        (
+            const dictionary& dict,
+            const word& key,
+            const scalar deflt,
+            const scalar lo,
+            const scalar hi,
+            const bool loOpen,
+            const bool hiOpen
+        ) const;
+
+
+public:
+
+    TypeName("suspensionMigration");
+
+
+    // Constructors
+
+        suspensionMigration
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        );
+
+
+    virtual ~suspensionMigration() = default;
+
+
+    // Member Functions
+
+        virtual bool read(const dictionary& dict);
+
+        //- Advance phi over the time step just solved
+        virtual bool execute();
+
+        //- Write the output fields (phi is written by the case)
+        virtual bool write();
+};
+
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,77 @@
+// The steady migration profile of the channel (src/semiAnalytic/
+// Profiles.hpp, ChannelMigrationProfile) checked by the law run forwards:
+// at every point the state it returns must give the uniform particle
+// pressure and the momentum balance's shear stress, the plug must be at
+// rest with PQS = P0, the mean must be the one asked for, and U' = -gammaDot.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "Profiles.hpp"
+
+using namespace suspension;
+
+namespace {
+
+NessSunLaw material(double kn) {
+  SuspensionMaterial m;
+  m.d = 1e-4;
+  m.rho = 1000;
+  m.kn = kn;
+  m.etaF = 1e-3;
+  return NessSunLaw(NessSunCoefficients(), m);
+}
+
+}  // namespace
+
+TEST(ChannelMigrationProfile, EveryPointHasTheUniformPressureAndTheMomentumBalance) {
+  const double h = 5e-3;
+  for (double kn : {1.0, 100.0})
+    for (double G : {0.007, 2.0})
+      for (double phiMean : {0.45, 0.55}) {
+        const NessSunLaw law = material(kn);
+        const ChannelMigrationProfile p(law, phiMean, G, h);
+        const double P0 = p.pressure(), sy = p.plugHalfWidth();
+        ASSERT_GT(sy, 0.0);
+        ASSERT_LT(sy, h);
+        for (int k = 0; k <= 40; ++k) {
+          const double s = h * k / 40.0, y = h - s;
+          const double phi = p.solidFraction(y), gd = p.shearRateAt(s);
+          if (s < sy) {
+            EXPECT_EQ(gd, 0.0) << "plug at s " << s;
+            EXPECT_GE(phi, law.coefficients().phiC);
+            // PQS ~ x^(2/3) with x = phi - phiC down to 1e-11 here: phi in
+            // double precision (1e-16) gives P to (2/3) 1e-16/x at best
+            const double x = phi - law.coefficients().phiC;
+            EXPECT_NEAR(law.pressure(phi, 0.0) / P0, 1.0, 1e-9 + 1e-15 / x) << "s " << s;
+          } else {
+            EXPECT_NEAR(law.pressure(phi, gd) / P0, 1.0, 1e-9) << "s " << s;
+            EXPECT_NEAR(law.shearStress(phi, gd) / (law.material().rho * G * s), 1.0, 1e-7) << "s " << s;
+          }
+        }
+        // the plug edge: the yield stress mu(0) P0 equals rho G s there
+        EXPECT_NEAR(0.38 * P0 / (law.material().rho * G * sy), 1.0, 1e-12);
+        // the mean, by a trapezoidal rule of its own (fine: the profile has
+        // a kink at the plug edge)
+        const int n = 20000;
+        double sum = 0.0;
+        for (int k = 0; k <= n; ++k) sum += (k == 0 || k == n ? 0.5 : 1.0) * p.solidFraction(h * k / n);
+        EXPECT_NEAR(sum / n, phiMean, 2e-6) << "kn " << kn << " G " << G;
+      }
+}
+
+TEST(ChannelMigrationProfile, VelocityFallsAtTheShearRate) {
+  const NessSunLaw law = material(1.0);
+  const double h = 5e-3, G = 0.007;
+  const ChannelMigrationProfile p(law, 0.5, G, h);
+  EXPECT_EQ(p.velocity(0.0), 0.0);
+  EXPECT_NEAR(p.velocity(2 * h), 0.0, 1e-15);
+  for (double s : {0.3 * h, 0.6 * h, 0.9 * h}) {
+    ASSERT_GT(s, p.plugHalfWidth());
+    const double dy = 1e-7, y = h - s;
+    const double slope = (p.velocity(y + dy) - p.velocity(y - dy)) / (2 * dy);
+    EXPECT_NEAR(slope / p.shearRateAt(s), 1.0, 1e-5) << "s " << s;
+  }
+  // flat across the plug
+  EXPECT_NEAR(p.velocity(h - 0.5 * p.plugHalfWidth()) / p.velocity(h), 1.0, 1e-14);
+}
