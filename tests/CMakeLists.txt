@@ -30,6 +30,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/suspensionViscosityModels/CMakeLists.txt)
   add_subdirectory(suspensionViscosityModels)
 endif()
 
+# The suspensionMigration function object in OpenFOAM: bad inputs
+add_subdirectory(suspensionMigration)
+
 # Tutorials (coarse, through their Allrun)
 add_subdirectory(tutorials)
 

@@ -24,3 +24,9 @@ add_test(NAME tutorials.demShear.calibration COMMAND ${run} demShear -reduced)
 # readings of eq. 1b): runs end to end, and the paper's own control holds
 # (without tangential lubrication a lower viscosity, diverging more weakly)
 add_test(NAME tutorials.demShear.reproductionQuick COMMAND ${run} demShear/reproduction -quick)
+# Shear-induced migration to the steady state of the suspension balance model
+# (40 cells, 4000 iterations; tolerances from tutorials/channelMigration's
+# mesh table), the solid volume conserved, and decomposed on 2 ranks
+add_test(NAME tutorials.channelMigration.phi45 COMMAND ${run} channelMigration phi45 -cells 40 -iterations 4000 -tol-phi 5e-3 -tol-u 5e-3 -tol-mass 1e-12)
+add_test(NAME tutorials.channelMigration.phi55 COMMAND ${run} channelMigration phi55 -cells 40 -iterations 4000 -tol-phi 5e-3 -tol-u 1e-2 -tol-mass 1e-12)
+add_test(NAME tutorials.channelMigration.parallel COMMAND ${run} channelMigration phi55 -cells 40 -iterations 4000 -parallel -tol-phi 5e-3 -tol-u 1e-2 -tol-mass 1e-12)

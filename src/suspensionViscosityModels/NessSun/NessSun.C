@@ -251,9 +251,21 @@ void Foam::viscosityModels::NessSun::particlePressure
     // The secants stay on phi's side of phiC (h at most half the distance):
     // just above phiC, PQS ~ x^(2/3) is far steeper than a secant across
     // phiC would say, and a Newton step on too small a slope overshoots
+    // A cell whose viscosity is capped at nuMax is a plug that the cap lets
+    // creep at tau/(rho nuMax): it is at rest for the law, and its pressure
+    // is the one at rest, P(phi, 0) (= PQS above phiC). Else the creep rate
+    // would add a soft pressure that depends on nuMax alone.
+    const scalar rho = law_.material().rho;
     auto eval = [&](const scalar a, const scalar gd, scalar& p, scalar& dp)
     {
-        const scalar gHat = max(effectiveShearRate(gd)*t0, gammaDotHatFloor);
+        scalar gHat = max(effectiveShearRate(gd)*t0, gammaDotHatFloor);
+        const scalar nuLaw =
+            suspension::evaluateNessSun(c, a, gHat, etaHat).sigmaHat
+           *stressScale*t0/(rho*gHat);
+        if (nuLaw >= nuMax_)
+        {
+            gHat = gammaDotHatFloor;
+        }
         const scalar x = mag(a - c.phiC);
         const scalar h = x > 0 ? min(dPhi, 0.5*x) : dPhi;
         const scalar p0 = PHat(a, gHat);

@@ -207,7 +207,8 @@ public:
 
         //- The particle pressure P [Pa] of the law at the current solid
         //  fraction and strain rate (the one the viscosity uses, with
-        //  shearRateMin), in the cells and on the boundary faces; and
+        //  shearRateMin; zero where nu is capped at nuMax: a plug), in the
+        //  cells and on the boundary faces; and
         //  dP/dphi at fixed strain rate [Pa], as the larger of the two
         //  one-sided secants over dPhi or half the distance to phiC, whichever
         //  is smaller (the slope of PQS grows without bound at phiC)

@@ -1,0 +1,13 @@
+# The suspensionMigration function object's bad inputs: each stops the run
+# with a message naming the keyword or the cause and what is allowed
+set(check ${CMAKE_CURRENT_SOURCE_DIR}/checkMigration)
+function(bad_migration name pattern)
+  add_test(NAME openfoam.migration.badInput.${name} COMMAND ${check} --expect-fail ${pattern} ${ARGN})
+endfunction()
+bad_migration(lambda2AboveOne "Entry 'lambda2' = 1.5 .*out of range" lambda2=1.5)
+bad_migration(lambda3Zero "Entry 'lambda3' = 0 .*out of range" lambda3=0)
+bad_migration(negativeExponent "Entry 'hindranceExponent' = -1 .*out of range" hindranceExponent=-1)
+bad_migration(unknownHindrance "Unknown hindrance Stokes in" hindrance=Stokes)
+bad_migration(unknownKeyword "Unknown keyword 'lambda22' .*Allowed for suspensionMigration" lambda22=0.8)
+bad_migration(phiMaxBelowThePhi "phiMax 0.5 .* is not above the solid fraction alpha.particles = 0.55" phi:0.55 phiMax=0.5)
+bad_migration(notNessSun "This case has transportModel KriegerDougherty" transport:KriegerDougherty)
