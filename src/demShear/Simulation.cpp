@@ -238,6 +238,26 @@ void Simulation::closeCorrelationWindow() {
     corrPairs_[b] += corr.n[b];
   }
   windowXi_.push_back(correlationLength(corr.r, corr.c));
+  // the same without the rattlers (fewer than kRattlerContacts contacts at
+  // the window's end), and their share of the particles and of |vbar|^2
+  const std::vector<int> z = contactCounts(p_, box_);
+  std::vector<char> keep(p_.size(), 1);
+  double all = 0.0, ofRattlers = 0.0;
+  long rattlers = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const double v2 = v[3 * i] * v[3 * i] + v[3 * i + 1] * v[3 * i + 1] + v[3 * i + 2] * v[3 * i + 2];
+    all += v2;
+    if (z[i] < kRattlerContacts) {
+      keep[i] = 0;
+      ++rattlers;
+      ofRattlers += v2;
+    }
+  }
+  const Correlation noRattlers = velocityCorrelation(p_, box_, v, kCorrelationBin, 10.0, &keep);
+  if (corrSumNoRattlers_.size() != noRattlers.c.size()) corrSumNoRattlers_.assign(noRattlers.c.size(), 0.0);
+  for (std::size_t b = 0; b < noRattlers.c.size(); ++b) corrSumNoRattlers_[b] += noRattlers.c[b];
+  rattlerSums_[0] += double(rattlers) / double(p_.size());
+  rattlerSums_[1] += all > 0.0 ? ofRattlers / all : 0.0;
   std::fill(vbar_.begin(), vbar_.end(), 0.0);
   vbarSamples_ = 0;
 }
@@ -378,6 +398,9 @@ void Simulation::writeResults() const {
       c[b] = corrSum_[b] / double(windows);
     }
     const Decay fit = correlationFit(r, c);
+    std::vector<double> cFree(corrSumNoRattlers_.size());
+    for (std::size_t b = 0; b < cFree.size(); ++b) cFree[b] = corrSumNoRattlers_[b] / double(windows);
+    const Decay fitFree = correlationFit(r, cFree);
     if (std::isfinite(fit.xi)) j["correlationLength"] = fit.xi;
     std::vector<double> xs;
     for (double x : windowXi_)
@@ -394,6 +417,11 @@ void Simulation::writeResults() const {
                         {"xiOfWindowsError", xs.size() > 1 ? num(std::sqrt(var / double(xs.size() - 1) / double(xs.size())))
                                                            : nlohmann::json()},
                         {"windowsWithoutDecay", windows - xs.size()},
+                        {"rattlerContacts", kRattlerContacts},
+                        {"rattlerFraction", rattlerSums_[0] / double(windows)},
+                        {"rattlerShareOfVelocityVariance", rattlerSums_[1] / double(windows)},
+                        {"xiWithoutRattlers", num(fitFree.xi)},
+                        {"xiWithoutRattlersFitError", num(fitFree.error)},
                         {"halfBox", 0.5 * box_.L.minCoeff()}};
     writeAtomically(cfg_.output + "/correlation.csv", [&](std::ostream& o) {
       o << "r,C,pairs\n";
@@ -463,7 +491,7 @@ namespace {
 // 5: samples and pair sums carry the dissipation and the mean spin
 // 6: three readings of the radial distributions; correlation windows back to back
 // 7: the list-build count, and a checksum of every byte at the end
-const char kMagic[] = "demShear-checkpoint-7";
+const char kMagic[] = "demShear-checkpoint-8";
 
 /// 64-bit FNV-1a of a byte range
 std::uint64_t checksum(const char* data, std::size_t n) {
@@ -546,6 +574,8 @@ void Simulation::writeCheckpoint(const std::string& path) const {
     putVec(o, corrSum_);
     putVec(o, corrPairs_);
     putVec(o, windowXi_);
+    putVec(o, corrSumNoRattlers_);
+    putVec(o, rattlerSums_);
     put(o, list_.builds);
   }
   const std::string bytes = body.str();
@@ -627,6 +657,8 @@ void Simulation::restart(const std::string& path) {
     getVec(in, corrSum_);
     getVec(in, corrPairs_);
     getVec(in, windowXi_);
+    getVec(in, corrSumNoRattlers_);
+    getVec(in, rattlerSums_);
     get(in, list_.builds);
   } catch (const ConfigError&) {
     throw;

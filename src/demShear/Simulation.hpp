@@ -82,6 +82,10 @@ class Simulation {
   std::vector<double> corrSum_;    ///< C(r) summed over the finished windows
   std::vector<long> corrPairs_;    ///< pairs per bin, summed likewise
   std::vector<double> windowXi_;   ///< xi of each finished window (NaN where C does not decay)
+  std::vector<double> corrSumNoRattlers_;  ///< C(r) without the rattlers, summed likewise
+  /// per finished window, summed: the rattlers' share of the particles and
+  /// of sum |vbar|^2 (kRattlerContacts)
+  std::vector<double> rattlerSums_ = std::vector<double>(2, 0.0);
   long window_ = 0;                ///< steps per correlation window
 };
 

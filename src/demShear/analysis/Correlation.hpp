@@ -31,13 +31,14 @@ struct Correlation {
 constexpr double kCorrelationBin = 0.25;
 
 /// c(r) over the pairs closer than rMax = min(half the smallest box edge,
-/// rCap), bins of width dr; vbar holds 3 components per particle. The cap
+/// rCap), bins of width dr; vbar holds 3 components per particle; with
+/// keep, only the pairs of two kept particles count. The cap
 /// (10 d, several correlation lengths: the paper's xi stay below ~3 d) and
 /// a cell search keep the cost linear in N for large systems. OpenMP over
 /// particles, the bins summed in thread order.
 inline Correlation velocityCorrelation(const Particles& p, const LeesEdwardsBox& box,
                                        const std::vector<double>& vbar, double dr = kCorrelationBin,
-                                       double rCap = 10.0) {
+                                       double rCap = 10.0, const std::vector<char>* keep = nullptr) {
   const double rMax = std::min(0.5 * box.L.minCoeff(), rCap);
   const std::size_t nb = std::size_t(rMax / dr);
   Correlation out;
@@ -62,7 +63,9 @@ inline Correlation velocityCorrelation(const Particles& p, const LeesEdwardsBox&
 #pragma omp for schedule(static)
     for (long li = 0; li < long(p.size()); ++li) {
       const std::size_t i = std::size_t(li);
+      if (keep && !(*keep)[i]) continue;
       grid.forEachLaterCandidate(p, box, i, cells, [&](std::size_t j, const Vec3& rij) {
+        if (keep && !(*keep)[j]) return;
         const std::size_t b = std::size_t(rij.norm() / dr);
         if (b >= nb) return;
         cs[t][b] += vbar[3 * i] * vbar[3 * j] + vbar[3 * i + 1] * vbar[3 * j + 1] +
@@ -79,6 +82,31 @@ inline Correlation velocityCorrelation(const Particles& p, const LeesEdwardsBox&
   for (std::size_t b = 0; b < nb; ++b)
     if (out.n[b] > 0) out.c[b] /= double(out.n[b]);
   return out;
+}
+
+/// Rattlers for eq. 5: particles with fewer contacts than this at the end of
+/// a correlation window. Two is the fewest that can hold a frictional sphere
+/// (one contact cannot balance a force); in a flowing suspension the count
+/// changes all the time, so this is a snapshot, counted as in the paper's
+/// discussion of networks, not a jamming analysis.
+constexpr int kRattlerContacts = 2;
+
+/// Contacts of each particle: the pairs that overlap, r < a_i + a_j
+inline std::vector<int> contactCounts(const Particles& p, const LeesEdwardsBox& box) {
+  double aMax = 0.0;
+  for (double a : p.radius) aMax = std::max(aMax, a);
+  std::vector<int> z(p.size(), 0);
+  if (p.size() < 2) return z;
+  const CellGrid grid(p, box, 2.0 * aMax);
+  std::vector<std::size_t> cells;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    grid.forEachLaterCandidate(p, box, i, cells, [&](std::size_t j, const Vec3& rij) {
+      if (rij.norm() < p.radius[i] + p.radius[j]) {
+        ++z[i];
+        ++z[j];
+      }
+    });
+  return z;
 }
 
 /// xi of C(r) = k exp(-r/xi) and its standard error from the fit's residuals

@@ -62,7 +62,7 @@ std::size_t microstructureTable(const std::vector<std::string>& runs, const std:
   // the lubrication's other two readings' axes, fabric and xi
   std::printf("%-6s %-8s %-8s %-8s %-12s | %-21s %-21s | %-13s %-13s %-13s | %-15s %-15s | %s\n", "phi", "gHat",
               "etaHat", "St", "law regime", "contact rel, axis", "lub rel, axis", "lub/contact", "lub byForce",
-              "lub signedN", "A12 contact", "A12 lub", "xi (windows) / half box");
+              "lub signedN", "A12 contact", "A12 lub", "xi (windows) / half box | rattlers: share, of |v|^2, xi without");
   auto pm = [](double v, double e, int prec) {
     char b[48];
     if (std::isfinite(e)) std::snprintf(b, sizeof b, "%.*f+-%.*f", prec, v, prec, e);
@@ -79,7 +79,7 @@ std::size_t microstructureTable(const std::vector<std::string>& runs, const std:
     };
     const double ratio = num(rad["lubrication"]["byPair"]["mean"]) / num(rad["contact"]["byPair"]["mean"]);
     const auto& c = j["correlation"];
-    std::printf("%-6.3g %-8.2g %-8.3g %-8.3g %-12s | %-21s %-21s | %-13.3g %-13s %-13s | %-15s %-15s | %s (%s) / %.2f\n", phi,
+    std::printf("%-6.3g %-8.2g %-8.3g %-8.3g %-12s | %-21s %-21s | %-13.3g %-13s %-13s | %-15s %-15s | %s (%s) / %.2f | %.3f %.3f %s\n", phi,
                 g, eta, num(j["St"]), suspension::name(law.regime), relAxis("contact", "byPair").c_str(),
                 relAxis("lubrication", "byPair").c_str(), ratio,
                 pm(num(rad["lubrication"]["byForce"]["axisDeg"]), num(rad["lubrication"]["byForce"]["axisErrorDeg"]), 0).c_str(),
@@ -87,7 +87,9 @@ std::size_t microstructureTable(const std::vector<std::string>& runs, const std:
                 pm(num(j["fabricA12"]["contact"]["mean"]), num(j["fabricA12"]["contact"]["error"]), 3).c_str(),
                 pm(num(j["fabricA12"]["lubrication"]["mean"]), num(j["fabricA12"]["lubrication"]["error"]), 3).c_str(),
                 pm(num(c["xi"]), num(c["xiFitError"]), 2).c_str(),
-                pm(num(c["xiOfWindows"]), num(c["xiOfWindowsError"]), 2).c_str(), num(c["halfBox"]));
+                pm(num(c["xiOfWindows"]), num(c["xiOfWindowsError"]), 2).c_str(), num(c["halfBox"]),
+                num(c.value("rattlerFraction", nlohmann::json())), num(c.value("rattlerShareOfVelocityVariance", nlohmann::json())),
+                pm(num(c.value("xiWithoutRattlers", nlohmann::json())), num(c.value("xiWithoutRattlersFitError", nlohmann::json())), 2).c_str());
   }
   if (csv.empty()) return all.size();
   writeAtomically(csv, [&](std::ostream& o) {
@@ -99,7 +101,8 @@ std::size_t microstructureTable(const std::vector<std::string>& runs, const std:
         for (const char* q : quantities) o << "," << net << "_" << radialName(d) << "_" << q;
     for (const char* q : quantities) o << ",relativeVelocity_" << q;
     o << ",A12_contact,A12_contact_err,A12_lubrication,A12_lubrication_err,xi,xiFitError,xiOfWindows,"
-         "xiOfWindowsError,windows,halfBox\n";
+         "xiOfWindowsError,windows,halfBox,rattlerFraction,rattlerShareOfVelocityVariance,xiWithoutRattlers,"
+         "xiWithoutRattlersFitError\n";
     for (const auto& [name, j] : all) {
       const double phi = num(j["phi"]), g = num(j["gammaDotHat"]), eta = num(j["etaHat"]);
       const auto law = suspension::evaluateNessSun(tableI, phi, g, eta);
@@ -114,7 +117,10 @@ std::size_t microstructureTable(const std::vector<std::string>& runs, const std:
       o << "," << num(j["fabricA12"]["contact"]["mean"]) << "," << num(j["fabricA12"]["contact"]["error"]) << ","
         << num(j["fabricA12"]["lubrication"]["mean"]) << "," << num(j["fabricA12"]["lubrication"]["error"]) << ","
         << num(c["xi"]) << "," << num(c["xiFitError"]) << "," << num(c["xiOfWindows"]) << ","
-        << num(c["xiOfWindowsError"]) << "," << num(c["windows"]) << "," << num(c["halfBox"]) << "\n";
+        << num(c["xiOfWindowsError"]) << "," << num(c["windows"]) << "," << num(c["halfBox"]);
+      for (const char* k : {"rattlerFraction", "rattlerShareOfVelocityVariance", "xiWithoutRattlers", "xiWithoutRattlersFitError"})
+        o << "," << num(c.value(k, nlohmann::json()));  // NaN for runs before these entries
+      o << "\n";
     }
   });
   return all.size();

@@ -111,3 +111,36 @@ TEST(Correlation, FitErrorIsTheScatterOverRealisations) {
   EXPECT_NEAR(m, 1.3, 0.01);
   EXPECT_NEAR(e / scatter, 1.0, 0.1) << "reported " << e << ", scatter " << scatter;
 }
+
+// Contacts counted by hand: a chain of three overlapping spheres (two pairs,
+// one of them across the periodic x boundary), a fourth apart; and the
+// correlation without the particles left out drops exactly their pairs
+TEST(Correlation, ContactCountsAndRattlersLeftOut) {
+  Particles p;
+  LeesEdwardsBox box;
+  box.L = Vec3(10, 10, 10);
+  const double xs[] = {0.2, 9.3, 1.15, 5.0};  // 0-1 overlap across x = 0 (0.9 apart), 0-2 (0.95), 3 alone
+  p.resize(4);
+  for (std::size_t i = 0; i < 4; ++i) {
+    p.x[i] = xs[i];
+    p.y[i] = p.z[i] = 5.0;
+    p.setRadius(i, 0.5);
+  }
+  const std::vector<int> z = contactCounts(p, box);
+  EXPECT_EQ(z, (std::vector<int>{2, 1, 1, 0}));
+  std::vector<double> v(12, 0.0);
+  for (std::size_t i = 0; i < 4; ++i) v[3 * i] = 1.0 + double(i);
+  std::vector<char> keep = {1, 0, 1, 1};
+  const Correlation all = velocityCorrelation(p, box, v, 0.25, 10.0);
+  const Correlation kept = velocityCorrelation(p, box, v, 0.25, 10.0, &keep);
+  long nAll = 0, nKept = 0;
+  for (std::size_t b = 0; b < all.n.size(); ++b) {
+    nAll += all.n[b];
+    nKept += kept.n[b];
+  }
+  EXPECT_EQ(nAll, 6);   // 4 particles, every pair within half the box
+  EXPECT_EQ(nKept, 3);  // pairs of 0, 2, 3
+  // the pair 0-2 (0.95 apart, bin 3) keeps its product 1 x 3
+  EXPECT_EQ(kept.n[3], 1);
+  EXPECT_DOUBLE_EQ(kept.c[3], 3.0);
+}
