@@ -29,24 +29,33 @@ Description
     (MigrationLaw.hpp): its best rank-one part; where the flow is not a shear
     (zero gradient, pure extension) Q is isotropic.
 
-    Discretisation, once per time step, after the flow solve (execute()):
-    implicit Euler in phi; the migration flux through each face,
+    Discretisation, once per time step (or SIMPLE iteration), after the flow
+    solve (execute()): implicit Euler in phi at the strain rate of the flow
+    just solved. The migration flux through each face is
     j_f = -M_f [(n.A_f.n) snGrad(P) |S_f| + (tangential part of A_f S_f).
-    grad(P)_f + P_f div(A)_f . S_f] with A = 3Q/(1 + lambda2 + lambda3), is
-    taken at the start of the step, and its stiff part, -D grad(phi) with
-    D = M (n.A.n) dP/dphi, is made implicit by deferred correction:
+    grad(P)_f + P_f div(A)_f . S_f], A = 3Q/(1 + lambda2 + lambda3); the
+    nonlinear step is solved by Newton iterations for the change dAlpha,
     \verbatim
-        (phi - phi0)/dt + div(F phi) - laplacian(D, phi)
-            = -div(j(phi0)) - laplacian(D, phi0)
+        dAlpha/dt + div(F dAlpha) - laplacian(K, P' dAlpha)
+            = -(alphaK - alpha0)/dt - div(F alphaK) - div(j(alphaK))
     \endverbatim
-    The two laplacians cancel when phi stops changing, so the steady state
-    is that of the full flux, while a step may span many diffusion times of
-    the migration ((H/a)^2 strains do not need a Courant-limited step).
-    Every term is a sum of face fluxes and walls carry none, so the solid
-    volume is conserved to the linear solver's tolerance.
+    with K = M n.A.n and P' = dP/dphi cell by cell (the exact Jacobian of
+    the normal flux), so a step may span many diffusion times of the
+    migration. Every solve is a sum of face fluxes and walls carry none: the
+    solid volume is conserved to the linear solver's tolerance in every
+    iterate. Intermediate iterates are limited cell by cell (maxDeltaPhi,
+    and no jump from above phiC to below it, where PQS ~ x^(2/3) has an
+    unbounded slope); the last is not. Cells whose viscosity is capped at
+    nuMax count as at rest for P (NessSun::particlePressure).
 
     Coupling: phi is the field the NessSun model reads (phiField); the
     viscosity follows it at the next correct(), phi is written with the case.
+
+    Solvers: simpleFoam as pseudo-time (deltaT: seconds of migration per
+    iteration) reaches the steady state of the validation; pimpleFoam runs
+    but see the README: in plug flows its momentum predictor lets round-off
+    in the cross-stream velocity grow, and without the predictor the plug's
+    velocity does not converge.
 
 Usage
     In system/controlDict (libsuspensionViscosityModels loaded too):
@@ -64,12 +73,15 @@ Usage
             // hindranceExponent 5.1;
             // phiMax       0.64;
             // writeFields  false;  // particleStress, particleFlux
+            // deltaT       0;      // [s] per call; 0: the solver's (set it
+            //                      // for simpleFoam)
+            // nCorrectors 20; tolerance 1e-9; maxDeltaPhi 0.02;  // Newton
         }
     }
     \endverbatim
-    fvSchemes needs div(phi,<phiField>) (e.g. Gauss vanLeer), and fvSolution
-    a solver for <phiField> (a symmetric or asymmetric one, depending on the
-    convection: PBiCGStab works for both).
+    fvSchemes needs div(phi,<phiField>) (e.g. bounded Gauss vanLeer), and
+    fvSolution an asymmetric solver for <phiField> (the Jacobian is not
+    symmetric), e.g. PBiCGStab with DILU and a tight tolerance.
 
     \table
         Property    | Description                                    | Default
@@ -80,6 +92,10 @@ Usage
         hindranceExponent | n, >= 0                                  | 5.1
         phiMax      | upper bound of phi, (0, 1), above the initial phi | 0.64
         writeFields | write particleStress [Pa] and particleFlux [m/s] | false
+        deltaT      | migration time per call [s], 0: the solver's     | 0
+        nCorrectors | Newton iterations per call, >= 1                 | 20
+        tolerance   | Newton stops when max |dAlpha| is below it       | 1e-9
+        maxDeltaPhi | largest change of an intermediate iterate        | 0.02
     \endtable
     The material (d, rho, nuFluid) and the law come from the case's
     NessSunCoeffs: the run stops if transportModel is not NessSun.
