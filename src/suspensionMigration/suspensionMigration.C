@@ -12,11 +12,13 @@ License
 
 #include "suspensionMigration.H"
 #include "NessSun.H"
+#include "suspensionViscosityModel.H"
 #include "fvm.H"
 #include "fvc.H"
 #include "linear.H"
 #include "convectionScheme.H"
 #include "IStringStream.H"
+#include "OStringStream.H"
 #include "calculatedFvPatchFields.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -85,25 +87,9 @@ Foam::scalar Foam::functionObjects::suspensionMigration::readBounded
         return deflt;
     }
     const scalar v = readScalar(e->stream());
-    const bool below = loOpen ? !(v > lo) : !(v >= lo);
-    const bool above = hiOpen ? !(v < hi) : !(v <= hi);
-    if (below || above)
-    {
-        FatalIOErrorInFunction(e->stream())
-            << "Entry '" << key << "' = " << v << " in " << dict.name()
-            << " is out of range." << nl << "    Allowed: " << key << " in "
-            << (loOpen ? "(" : "[") << lo << ", ";
-        if (hi < VGREAT)
-        {
-            FatalIOError << hi;
-        }
-        else
-        {
-            FatalIOError << "inf";
-        }
-        FatalIOError << (hiOpen ? ")" : "]") << " (default " << deflt << ")"
-            << exit(FatalIOError);
-    }
+    OStringStream note;
+    note << "(default " << deflt << ")";
+    checkInRange(*e, dict, v, lo, hi, loOpen, hiOpen, note.str());
     return v;
 }
 

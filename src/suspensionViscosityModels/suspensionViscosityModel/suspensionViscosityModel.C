@@ -12,6 +12,7 @@ License
 
 #include "suspensionViscosityModel.H"
 #include "surfaceFields.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -21,6 +22,45 @@ namespace viscosityModels
 {
     defineTypeNameAndDebug(suspensionViscosityModel, 0);
 }
+}
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+void Foam::checkInRange
+(
+    const entry& e,
+    const dictionary& dict,
+    const scalar v,
+    const scalar lo,
+    const scalar hi,
+    const bool loOpen,
+    const bool hiOpen,
+    const std::string& after
+)
+{
+    const bool below = loOpen ? !(v > lo) : !(v >= lo);
+    const bool above = hiOpen ? !(v < hi) : !(v <= hi);
+    if (!below && !above)
+    {
+        return;
+    }
+    ITstream& is = e.stream();
+    FatalIOErrorInFunction(is)
+        << "Entry '" << e.keyword() << "' = " << v << " in dictionary "
+        << dict.name() << " is out of range." << nl
+        << "    Allowed: " << e.keyword() << " in " << (loOpen ? "(" : "[")
+        << lo << ", ";
+    if (hi < VGREAT)
+    {
+        FatalIOError << hi;
+    }
+    else
+    {
+        FatalIOError << "inf";
+    }
+    FatalIOError << (hiOpen ? ")" : "]") << " " << after.c_str() << nl
+        << exit(FatalIOError);
 }
 
 
@@ -58,29 +98,9 @@ Foam::scalar Foam::viscosityModels::suspensionViscosityModel::readCoeff
     const dimensionedScalar ds(key, dims, coeffs_);
     const scalar v = ds.value();
 
-    const bool below = loOpen ? !(v > lo) : !(v >= lo);
-    const bool above = hiOpen ? !(v < hi) : !(v <= hi);
-
-    if (below || above)
-    {
-        ITstream& is = ePtr->stream();
-        FatalIOErrorInFunction(is)
-            << "Entry '" << key << "' = " << v << " in dictionary "
-            << coeffs_.name() << " is out of range." << nl
-            << "    Allowed: " << key << " in "
-            << (loOpen ? "(" : "[") << lo << ", ";
-        if (hi < VGREAT)
-        {
-            FatalIOError << hi;
-        }
-        else
-        {
-            FatalIOError << "inf";
-        }
-        FatalIOError
-            << (hiOpen ? ")" : "]") << " " << dims << nl
-            << exit(FatalIOError);
-    }
+    OStringStream unit;
+    unit << dims;
+    checkInRange(*ePtr, coeffs_, v, lo, hi, loOpen, hiOpen, unit.str());
 
     return v;
 }

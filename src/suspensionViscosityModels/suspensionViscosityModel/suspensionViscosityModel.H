@@ -58,6 +58,23 @@ SourceFiles
 
 namespace Foam
 {
+
+//- Stop with a FatalIOError at entry e of dict, naming it, its value and the
+//  allowed interval (followed by `after`: the unit, the default), unless v
+//  lies in [lo, hi] (ends open as said; hi >= VGREAT prints inf). The one
+//  range message of the library and of the migration function object.
+void checkInRange
+(
+    const entry& e,
+    const dictionary& dict,
+    const scalar v,
+    const scalar lo,
+    const scalar hi,
+    const bool loOpen,
+    const bool hiOpen,
+    const std::string& after
+);
+
 namespace viscosityModels
 {
 
