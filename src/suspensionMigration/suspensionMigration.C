@@ -415,13 +415,7 @@ bool Foam::functionObjects::suspensionMigration::execute()
     // cell above phiC does not jump below it (PQS ~ x^(2/3) is concave with
     // an unbounded slope at phiC, and the branch below is flat). The last
     // iterate is an unlimited solve.
-    const dimensionedScalar rDeltaT
-    (
-        "rDeltaT", dimless/dimTime,
-        1.0/(deltaT_ > 0 ? deltaT_ : time_.deltaTValue())
-    );
     const scalar phiC = law.law().coefficients().phiC;
-    const volScalarField alpha0("alpha0", alpha);
     volScalarField dAlpha("dAlpha", alpha);
     const word lapScheme("laplacian(Kmigration,dAlpha)");
     const word divScheme("div(phi," + phiFieldName_ + ")");
@@ -430,87 +424,124 @@ bool Foam::functionObjects::suspensionMigration::execute()
     (
         fv::convectionScheme<scalar>::New(mesh_, F, upwindStream)
     );
+    // One implicit Euler step of dt from the current alpha; returns the last
+    // Newton change
     label iter = 0;
-    scalar change = GREAT;
-    while (iter < nCorrectors_)
+    auto eulerStep = [&](const scalar dt)
     {
-        ++iter;
-        fluxes();
-        const volScalarField alphaK("alphaK", alpha);
-        dAlpha.primitiveFieldRef() = 0;
-        dAlpha.correctBoundaryConditions();
-
-        fvScalarMatrix jac(fvm::laplacian(K, dAlpha, lapScheme));
+        const dimensionedScalar rDeltaT("rDeltaT", dimless/dimTime, 1.0/dt);
+        const volScalarField alpha0("alpha0", alpha);
+        iter = 0;
+        scalar change = GREAT;
+        while (iter < nCorrectors_)
         {
-            const labelUList& own = mesh_.owner();
-            const labelUList& nei = mesh_.neighbour();
-            const scalarField& dP = dPdPhi.primitiveField();
-            scalarField& lower = jac.lower();  // first: a copy of upper
-            scalarField& upper = jac.upper();
-            forAll(upper, facei)
+            ++iter;
+            fluxes();
+            const volScalarField alphaK("alphaK", alpha);
+            dAlpha.primitiveFieldRef() = 0;
+            dAlpha.correctBoundaryConditions();
+
+            fvScalarMatrix jac(fvm::laplacian(K, dAlpha, lapScheme));
             {
-                upper[facei] *= dP[nei[facei]];
-                lower[facei] *= dP[own[facei]];
-            }
-            jac.diag() *= dP;
-            forAll(mesh_.boundary(), patchi)
-            {
-                const labelUList& fc = mesh_.boundary()[patchi].faceCells();
-                scalarField& ic = jac.internalCoeffs()[patchi];
-                scalarField& bc = jac.boundaryCoeffs()[patchi];
-                const fvPatchScalarField& dPp = dPdPhi.boundaryField()[patchi];
-                const scalarField dPn
-                (
-                    dPp.coupled() ? dPp.patchNeighbourField() : tmp<scalarField>(dPp)
-                );
-                forAll(ic, i)
+                const labelUList& own = mesh_.owner();
+                const labelUList& nei = mesh_.neighbour();
+                const scalarField& dP = dPdPhi.primitiveField();
+                scalarField& lower = jac.lower();  // first: a copy of upper
+                scalarField& upper = jac.upper();
+                forAll(upper, facei)
                 {
-                    ic[i] *= dP[fc[i]];
-                    bc[i] *= dPn[i];
+                    upper[facei] *= dP[nei[facei]];
+                    lower[facei] *= dP[own[facei]];
+                }
+                jac.diag() *= dP;
+                forAll(mesh_.boundary(), patchi)
+                {
+                    const labelUList& fc = mesh_.boundary()[patchi].faceCells();
+                    scalarField& ic = jac.internalCoeffs()[patchi];
+                    scalarField& bc = jac.boundaryCoeffs()[patchi];
+                    const fvPatchScalarField& dPp = dPdPhi.boundaryField()[patchi];
+                    const scalarField dPn
+                    (
+                        dPp.coupled() ? dPp.patchNeighbourField() : tmp<scalarField>(dPp)
+                    );
+                    forAll(ic, i)
+                    {
+                        ic[i] *= dP[fc[i]];
+                        bc[i] *= dPn[i];
+                    }
                 }
             }
-        }
 
-        fvScalarMatrix eqn
-        (
-            fvm::Sp(rDeltaT, dAlpha)
-          + upwind().fvmDiv(F, dAlpha)
-          - jac
-         ==
-          - rDeltaT*(alphaK - alpha0)
-          - fvc::div(F, alphaK, divScheme)
-          - fvc::div(J)
-        );
-        eqn.solve(mesh_.solverDict(phiFieldName_));
+            fvScalarMatrix eqn
+            (
+                fvm::Sp(rDeltaT, dAlpha)
+              + upwind().fvmDiv(F, dAlpha)
+              - jac
+             ==
+              - rDeltaT*(alphaK - alpha0)
+              - fvc::div(F, alphaK, divScheme)
+              - fvc::div(J)
+            );
+            eqn.solve(mesh_.solverDict(phiFieldName_));
 
-        change = gMax(mag(dAlpha.primitiveField())());
-        scalarField& aI = alpha.primitiveFieldRef();
-        const bool last = change <= tolerance_ || iter == nCorrectors_;
-        forAll(aI, celli)
-        {
-            const scalar old = alphaK[celli];
-            scalar v = old + dAlpha[celli];
-            if (!last)
+            change = gMax(mag(dAlpha.primitiveField())());
+            scalarField& aI = alpha.primitiveFieldRef();
+            const bool last = change <= tolerance_ || iter == nCorrectors_;
+            forAll(aI, celli)
             {
-                v = min(max(v, old - maxDeltaPhi_), old + maxDeltaPhi_);
-                if (old > phiC && v < phiC)
+                const scalar old = alphaK[celli];
+                scalar v = old + dAlpha[celli];
+                if (!last)
                 {
-                    v = phiC + 0.1*(old - phiC);
+                    v = min(max(v, old - maxDeltaPhi_), old + maxDeltaPhi_);
+                    if (old > phiC && v < phiC)
+                    {
+                        v = phiC + 0.1*(old - phiC);
+                    }
                 }
+                aI[celli] = v;
             }
-            aI[celli] = v;
+            alpha.correctBoundaryConditions();
+            if (last)
+            {
+                break;
+            }
         }
-        alpha.correctBoundaryConditions();
-        if (last)
+        return change;
+    };
+
+    // Where Newton does not converge in nCorrectors (a cell crossing phiC,
+    // a jump of the flow), the step is redone as 2, 4, ... 16 steps; every
+    // piece conserves the solid volume
+    const scalar dtCall = deltaT_ > 0 ? deltaT_ : time_.deltaTValue();
+    const volScalarField alphaStart("alphaStart", alpha);
+    label pieces = 1;
+    scalar change = GREAT;
+    for (;;)
+    {
+        for (label k = 0; k < pieces; ++k)
+        {
+            change = eulerStep(dtCall/pieces);
+            if (change > tolerance_)
+            {
+                break;
+            }
+        }
+        if (change <= tolerance_ || pieces >= 16)
         {
             break;
         }
+        pieces *= 2;
+        alpha = alphaStart;
+        alpha.correctBoundaryConditions();
     }
 
     const scalar lo = gMin(alpha.primitiveField());
     const scalar hi = gMax(alpha.primitiveField());
     const scalar solid = gSum(alpha.primitiveField()*mesh_.V().field());
-    Log << type() << " " << name() << ": " << iter << " iterations (last"
+    Log << type() << " " << name() << ": " << iter << " iterations"
+        << (pieces > 1 ? " in the last of " + std::to_string(pieces) + " steps" : std::string())
+        << " (last"
         << " change " << change << "), " << phiFieldName_ << " min " << lo
         << " max " << hi << ", solid volume " << solid << " m3 (drift "
         << (solid - solidVolume0_)/max(solidVolume0_, VSMALL) << ")" << endl;
