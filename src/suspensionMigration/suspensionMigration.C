@@ -315,6 +315,9 @@ bool Foam::functionObjects::suspensionMigration::execute()
     }
     const surfaceVectorField nHat(mesh_.Sf()/mesh_.magSf());
     const surfaceSymmTensorField Af(linearInterpolate(A));
+    // the flow's strain rate, once for all the Newton iterations
+    const tmp<volScalarField> tStrainRate(law.strainRate());
+    const volScalarField& strainRate = tStrainRate();
     const surfaceVectorField ASf(mesh_.Sf() & Af);
     const surfaceScalarField ASn(ASf & nHat);  // n.A.n |S|
     const surfaceScalarField divAS(linearInterpolate(fvc::surfaceIntegrate(ASf)) & mesh_.Sf());
@@ -364,7 +367,7 @@ bool Foam::functionObjects::suspensionMigration::execute()
     // -K_f snGrad(P) |S_f|
     auto fluxes = [&]()
     {
-        law.particlePressure(P, dPdPhi);
+        law.particlePressure(P, dPdPhi, strainRate);
         P.correctBoundaryConditions();
         dPdPhi.correctBoundaryConditions();
         forAll(f, celli)
@@ -540,7 +543,7 @@ bool Foam::functionObjects::suspensionMigration::execute()
     const scalar hi = gMax(alpha.primitiveField());
     const scalar solid = gSum(alpha.primitiveField()*mesh_.V().field());
     Log << type() << " " << name() << ": " << iter << " iterations"
-        << (pieces > 1 ? " in the last of " + std::to_string(pieces) + " steps" : std::string())
+        << (pieces > 1 ? " in the last of " + std::to_string(pieces) + " steps" : std::string()).c_str()
         << " (last"
         << " change " << change << "), " << phiFieldName_ << " min " << lo
         << " max " << hi << ", solid volume " << solid << " m3 (drift "

@@ -233,46 +233,40 @@ void Foam::viscosityModels::NessSun::particlePressure
 (
     volScalarField& P,
     volScalarField& dPdPhi,
+    const volScalarField& sr,
     const scalar dPhi
 ) const
 {
     const volScalarField& alpha = solidFraction();
-    const tmp<volScalarField> tsr(strainRate());
-    const volScalarField& sr = tsr();
     const suspension::NessSunCoefficients& c = law_.coefficients();
     const scalar t0 = law_.timeScale();
     const scalar etaHat = law_.etaHat();
     const scalar stressScale = law_.stressScale();
+    const scalar rho = law_.material().rho;
 
-    auto PHat = [&](const scalar a, const scalar gHat)
-    {
-        return suspension::evaluateNessSun(c, a, gHat, etaHat).PHat;
-    };
-    // The secants stay on phi's side of phiC (h at most half the distance):
-    // just above phiC, PQS ~ x^(2/3) is far steeper than a secant across
-    // phiC would say, and a Newton step on too small a slope overshoots
     // A cell whose viscosity is capped at nuMax is a plug that the cap lets
     // creep at tau/(rho nuMax): it is at rest for the law, and its pressure
     // is the one at rest, P(phi, 0) (= PQS above phiC). Else the creep rate
     // would add a soft pressure that depends on nuMax alone.
-    const scalar rho = law_.material().rho;
+    // The slope is the secant towards phi + h, with h at most half the
+    // distance to phiC so that it stays on phi's side: just above phiC,
+    // PQS ~ x^(2/3) is far steeper than a secant across phiC would say, and
+    // a Newton step on too small a slope overshoots.
     auto eval = [&](const scalar a, const scalar gd, scalar& p, scalar& dp)
     {
         scalar gHat = max(effectiveShearRate(gd)*t0, gammaDotHatFloor);
-        const scalar nuLaw =
-            suspension::evaluateNessSun(c, a, gHat, etaHat).sigmaHat
-           *stressScale*t0/(rho*gHat);
-        if (nuLaw >= nuMax_)
+        suspension::NessSunState s =
+            suspension::evaluateNessSun(c, a, gHat, etaHat);
+        if (s.sigmaHat*stressScale*t0/(rho*gHat) >= nuMax_)
         {
             gHat = gammaDotHatFloor;
+            s = suspension::evaluateNessSun(c, a, gHat, etaHat);
         }
         const scalar x = mag(a - c.phiC);
         const scalar h = x > 0 ? min(dPhi, 0.5*x) : dPhi;
-        const scalar p0 = PHat(a, gHat);
-        const scalar up = (PHat(a + h, gHat) - p0)/h;
-        const scalar down = a > h ? (p0 - PHat(a - h, gHat))/h : up;
-        p = p0*stressScale;
-        dp = max(max(up, down), scalar(0))*stressScale;
+        const scalar up = suspension::evaluateNessSun(c, a + h, gHat, etaHat).PHat;
+        p = s.PHat*stressScale;
+        dp = max((up - s.PHat)/h, scalar(0))*stressScale;
     };
 
     scalarField& PI = P.primitiveFieldRef();

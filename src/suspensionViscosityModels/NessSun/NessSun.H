@@ -209,13 +209,15 @@ public:
         //  fraction and strain rate (the one the viscosity uses, with
         //  shearRateMin; zero where nu is capped at nuMax: a plug), in the
         //  cells and on the boundary faces; and
-        //  dP/dphi at fixed strain rate [Pa], as the larger of the two
-        //  one-sided secants over dPhi or half the distance to phiC, whichever
-        //  is smaller (the slope of PQS grows without bound at phiC)
+        //  dP/dphi at fixed strain rate [Pa], the secant over dPhi or half
+        //  the distance to phiC, whichever is smaller (the slope of PQS grows
+        //  without bound at phiC). sr: the strain rate, strainRate(), which
+        //  a caller evaluating P several times for one flow computes once.
         void particlePressure
         (
             volScalarField& P,
             volScalarField& dPdPhi,
+            const volScalarField& sr,
             const scalar dPhi = 1e-4
         ) const;
 };
