@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <initializer_list>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -38,6 +39,58 @@ struct Comparison {
   double tolU = -1.0, tolTau = -1.0;
   int radialComponent = -1;  // for Taylor-Couette: positions are (x, y)
 };
+
+// The indices of pos in increasing order (OpenFOAM's cells need not be)
+std::vector<size_t> increasingOrder(const std::vector<double>& pos) {
+  std::vector<size_t> order(pos.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return pos[a] < pos[b]; });
+  return order;
+}
+
+// Relative L2 error of OpenFOAM's values against the exact ones
+struct RelativeL2 {
+  double num = 0.0, den = 0.0;
+  void add(double foam, double exact) {
+    num += (foam - exact) * (foam - exact);
+    den += exact * exact;
+  }
+  double error() const { return std::sqrt(num / den); }
+};
+
+// CSV text: a header, then rows of %.10g values
+struct Csv {
+  std::string text;
+  explicit Csv(const std::string& header) : text(header + "\n") {}
+  void row(std::initializer_list<double> values) {
+    char b[32];
+    bool first = true;
+    for (double v : values) {
+      std::snprintf(b, sizeof b, "%s%.10g", first ? "" : ",", v);
+      text += b;
+      first = false;
+    }
+    text += "\n";
+  }
+  // through a temporary file: never a half-written file
+  void write(const std::string& path) const {
+    if (path.empty()) return;
+    std::FILE* out = std::fopen((path + ".tmp").c_str(), "w");
+    if (!out) return;
+    std::fputs(text.c_str(), out);
+    std::fclose(out);
+    std::rename((path + ".tmp").c_str(), path.c_str());
+  }
+};
+
+// false, with a FAIL line, where a tolerance is given and the error is above it
+bool withinTolerance(const char* what, double error, double tol) {
+  if (tol >= 0 && !(error <= tol)) {
+    std::printf("FAIL: %s error %.3e above tolerance %.3e\n", what, error, tol);
+    return false;
+  }
+  return true;
+}
 
 // Compare OpenFOAM's profile with the semi-analytic one at its positions.
 int compare(const Comparison& c, const std::function<double(double)>& exact, double tauExact,
@@ -63,24 +116,15 @@ int compare(const Comparison& c, const std::function<double(double)>& exact, dou
               << " velocities\n";
     return 2;
   }
-  std::vector<size_t> order(pos.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return pos[a] < pos[b]; });
-
-  double num = 0.0, den = 0.0;
-  std::FILE* out = c.csv.empty() ? nullptr : std::fopen((c.csv + ".tmp").c_str(), "w");
-  if (out) std::fprintf(out, "%s,U_openfoam,U_semianalytic\n", posName);
-  for (size_t k : order) {
+  RelativeL2 l2;
+  Csv csv(std::string(posName) + ",U_openfoam,U_semianalytic");
+  for (size_t k : increasingOrder(pos)) {
     const double ue = exact(pos[k]);
-    num += (u[k] - ue) * (u[k] - ue);
-    den += ue * ue;
-    if (out) std::fprintf(out, "%.10g,%.10g,%.10g\n", pos[k], u[k], ue);
+    l2.add(u[k], ue);
+    csv.row({pos[k], u[k], ue});
   }
-  if (out) {
-    std::fclose(out);
-    std::rename((c.csv + ".tmp").c_str(), c.csv.c_str());  // never a half-written file
-  }
-  const double errU = std::sqrt(num / den);
+  csv.write(c.csv);
+  const double errU = l2.error();
   std::printf("velocity profile: relative L2 error %.3e over %zu cells\n", errU, pos.size());
 
   double errTau = 0.0;
@@ -96,15 +140,8 @@ int compare(const Comparison& c, const std::function<double(double)>& exact, dou
     std::printf("wall shear stress: OpenFOAM %.6g Pa, semi-analytic %.6g Pa, relative error %.3e\n",
                 tauFoam, tauExact, errTau);
   }
-  bool ok = true;
-  if (c.tolU >= 0 && !(errU <= c.tolU)) {
-    std::printf("FAIL: velocity error %.3e above tolerance %.3e\n", errU, c.tolU);
-    ok = false;
-  }
-  if (c.tolTau >= 0 && !c.foamTau.empty() && !(errTau <= c.tolTau)) {
-    std::printf("FAIL: wall shear stress error %.3e above tolerance %.3e\n", errTau, c.tolTau);
-    ok = false;
-  }
+  bool ok = withinTolerance("velocity", errU, c.tolU);
+  if (!c.foamTau.empty()) ok = withinTolerance("wall shear stress", errTau, c.tolTau) && ok;
   return ok ? 0 : 1;
 }
 
@@ -121,37 +158,21 @@ int compareMigration(const Comparison& c, const std::string& foamPhi, double tol
               << phi.size() << " solid fractions\n";
     return 2;
   }
-  std::vector<size_t> order(y.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return y[a] < y[b]; });
-  double nu = 0, du = 0, np = 0, dp = 0;
-  std::FILE* out = c.csv.empty() ? nullptr : std::fopen((c.csv + ".tmp").c_str(), "w");
-  if (out) std::fprintf(out, "y,phi_openfoam,phi_semianalytic,U_openfoam,U_semianalytic\n");
-  for (size_t k : order) {
+  RelativeL2 l2u, l2phi;
+  Csv csv("y,phi_openfoam,phi_semianalytic,U_openfoam,U_semianalytic");
+  for (size_t k : increasingOrder(y)) {
     const double ue = p.velocity(y[k]), pe = p.solidFraction(y[k]);
-    nu += (u[k] - ue) * (u[k] - ue);
-    du += ue * ue;
-    np += (phi[k] - pe) * (phi[k] - pe);
-    dp += pe * pe;
-    if (out) std::fprintf(out, "%.10g,%.10g,%.10g,%.10g,%.10g\n", y[k], phi[k], pe, u[k], ue);
+    l2u.add(u[k], ue);
+    l2phi.add(phi[k], pe);
+    csv.row({y[k], phi[k], pe, u[k], ue});
   }
-  if (out) {
-    std::fclose(out);
-    std::rename((c.csv + ".tmp").c_str(), c.csv.c_str());
-  }
-  const double errU = std::sqrt(nu / du), errPhi = std::sqrt(np / dp);
+  csv.write(c.csv);
+  const double errU = l2u.error(), errPhi = l2phi.error();
   std::printf("solid fraction profile: relative L2 error %.3e over %zu cells\n", errPhi, y.size());
   std::printf("velocity profile: relative L2 error %.3e over %zu cells\n", errU, y.size());
-  bool ok = true;
-  if (tolPhi >= 0 && !(errPhi <= tolPhi)) {
-    std::printf("FAIL: solid fraction error %.3e above tolerance %.3e\n", errPhi, tolPhi);
-    ok = false;
-  }
-  if (c.tolU >= 0 && !(errU <= c.tolU)) {
-    std::printf("FAIL: velocity error %.3e above tolerance %.3e\n", errU, c.tolU);
-    ok = false;
-  }
-  return ok ? 0 : 1;
+  const bool okPhi = withinTolerance("solid fraction", errPhi, tolPhi);
+  const bool okU = withinTolerance("velocity", errU, c.tolU);
+  return okPhi && okU ? 0 : 1;
 }
 
 void describe(const NessSunLaw& law, double phi, double gammaDot, const char* where) {
@@ -246,10 +267,7 @@ int main(int argc, char** argv) {
         double worst = 0.0;
         for (double v : nu) worst = std::max(worst, std::fabs(rho * v * gd - tau) / tau);
         std::printf("shear stress rho nu U/H: worst relative error %.3e over %zu cells\n", worst, nu.size());
-        if (cmp.tolTau >= 0 && !(worst <= cmp.tolTau)) {
-          std::printf("FAIL: shear stress error %.3e above tolerance %.3e\n", worst, cmp.tolTau);
-          return 1;
-        }
+        if (!withinTolerance("shear stress", worst, cmp.tolTau)) return 1;
       }
       return compare(cmp, [&](double y) { return gd * y; }, tau, rho, "y", 0);
     }
