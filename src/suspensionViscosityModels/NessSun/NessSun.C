@@ -119,16 +119,16 @@ void Foam::viscosityModels::NessSun::calcNu()
     const scalar t0 = law_.timeScale();
     const scalar etaHat = law_.etaHat();
     const scalar stressScale = law_.stressScale();
-    const scalar rho = law_.material().rho;
 
     updateNu
     (
         [&](const scalar a, const scalar gd, const label)
         {
             const scalar gHat = max(gd*t0, gammaDotHatFloor);
-            const scalar sigmaHat =
-                suspension::evaluateNessSun(c, a, gHat, etaHat).sigmaHat;
-            return sigmaHat*stressScale*t0/(rho*gHat);
+            return lawNu
+            (
+                suspension::evaluateNessSun(c, a, gHat, etaHat).sigmaHat, gHat
+            );
         }
     );
 
@@ -242,7 +242,6 @@ void Foam::viscosityModels::NessSun::particlePressure
     const scalar t0 = law_.timeScale();
     const scalar etaHat = law_.etaHat();
     const scalar stressScale = law_.stressScale();
-    const scalar rho = law_.material().rho;
 
     // A cell whose viscosity is capped at nuMax is a plug that the cap lets
     // creep at tau/(rho nuMax): it is at rest for the law, and its pressure
@@ -257,7 +256,7 @@ void Foam::viscosityModels::NessSun::particlePressure
         scalar gHat = max(effectiveShearRate(gd)*t0, gammaDotHatFloor);
         suspension::NessSunState s =
             suspension::evaluateNessSun(c, a, gHat, etaHat);
-        if (s.sigmaHat*stressScale*t0/(rho*gHat) >= nuMax_)
+        if (lawNu(s.sigmaHat, gHat) >= nuMax_)
         {
             gHat = gammaDotHatFloor;
             s = suspension::evaluateNessSun(c, a, gHat, etaHat);

@@ -168,6 +168,14 @@ class NessSun
         //- Compute nu (and the extra fields)
         virtual void calcNu();
 
+        //- The law's kinematic viscosity [m2/s], before the nuMax cap, at
+        //  the dimensionless stress sigmaHat and rate gHat > 0
+        scalar lawNu(const scalar sigmaHat, const scalar gHat) const
+        {
+            return sigmaHat*law_.stressScale()*law_.timeScale()
+               /(law_.material().rho*gHat);
+        }
+
 
 public:
 
