@@ -94,6 +94,25 @@ Foam::scalar Foam::functionObjects::suspensionMigration::readBounded
 }
 
 
+void Foam::functionObjects::suspensionMigration::checkBelowPhiMax
+(
+    const volScalarField& alpha
+) const
+{
+    const scalar top = gMax(alpha.primitiveField());
+    if (!(top < phiMax_))
+    {
+        const entry* e = dict_.findEntry("phiMax", keyType::LITERAL);
+        FatalIOErrorInFunction(e ? e->stream() : dict_)
+            << "phiMax " << phiMax_ << " in " << dict_.name()
+            << " is not above the solid fraction " << alpha.name()
+            << " = " << top << " of the case: phiMax bounds phi from"
+            << " above, so it must exceed the initial field everywhere"
+            << exit(FatalIOError);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::suspensionMigration::suspensionMigration
@@ -184,22 +203,13 @@ bool Foam::functionObjects::suspensionMigration::read(const dictionary& dict)
             << exit(FatalIOError);
     }
 
-    // the initial phi must lie below phiMax (checked here when the field
-    // exists already, else at the first step)
+    // the initial phi must lie below phiMax: checked here when the field
+    // exists already, else at the first step
+    dict_ = dict;
     const auto* alphaPtr = mesh_.findObject<volScalarField>(phiFieldName_);
     if (alphaPtr)
     {
-        const scalar top = gMax(alphaPtr->primitiveField());
-        if (!(top < phiMax_))
-        {
-            const entry* e = dict.findEntry("phiMax", keyType::LITERAL);
-            FatalIOErrorInFunction(e ? e->stream() : dict)
-                << "phiMax " << phiMax_ << " in " << dict.name()
-                << " is not above the solid fraction " << phiFieldName_
-                << " = " << top << " of the case: phiMax bounds phi from"
-                << " above, so it must exceed the initial field everywhere"
-                << exit(FatalIOError);
-        }
+        checkBelowPhiMax(*alphaPtr);
     }
 
     if (writeFields_ && !particleStress_.valid())
@@ -257,18 +267,11 @@ bool Foam::functionObjects::suspensionMigration::execute()
 
     if (solidVolume0_ < 0)
     {
-        const scalar top = gMax(alpha.primitiveField());
-        if (!(top < phiMax_))
-        {
-            FatalErrorInFunction
-                << "phiMax " << phiMax_ << " of " << type() << " " << name()
-                << " is not above the solid fraction " << phiFieldName_
-                << " = " << top << " of the case" << exit(FatalError);
-        }
+        checkBelowPhiMax(alpha);
         solidVolume0_ = gSum(alpha.primitiveField()*mesh_.V().field());
     }
 
-    auto scratch = [&](const word& n, const dimensionSet& dims)
+    auto scratch = [&](const word& n)
     {
         return IOobject
         (
@@ -282,7 +285,7 @@ bool Foam::functionObjects::suspensionMigration::execute()
     // over the step)
     volSymmTensorField A
     (
-        scratch("migrationAnisotropy", dimless), mesh_,
+        scratch("migrationAnisotropy"), mesh_,
         dimensionedSymmTensor(dimless, Zero), calc
     );
     {
@@ -338,27 +341,27 @@ bool Foam::functionObjects::suspensionMigration::execute()
 
     volScalarField P
     (
-        scratch("migrationPressure", dimPressure), mesh_,
+        scratch("migrationPressure"), mesh_,
         dimensionedScalar(dimPressure, Zero), calc
     );
     volScalarField dPdPhi
     (
-        scratch("migrationPressureSlope", dimPressure), mesh_,
+        scratch("migrationPressureSlope"), mesh_,
         dimensionedScalar(dimPressure, Zero), calc
     );
     volScalarField f
     (
-        scratch("migrationHindrance", dimless), mesh_,
+        scratch("migrationHindrance"), mesh_,
         dimensionedScalar(dimless, Zero), calc
     );
     surfaceScalarField J
     (
-        scratch("migrationFlux", dimless),
+        scratch("migrationFlux"),
         mesh_, dimensionedScalar(dimVolume/dimTime, Zero)
     );
     surfaceScalarField K
     (
-        scratch("Kmigration", dimless),
+        scratch("Kmigration"),
         mesh_, dimensionedScalar(dimArea/dimTime, Zero)
     );
 

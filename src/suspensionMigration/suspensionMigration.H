@@ -145,6 +145,9 @@ class suspensionMigration
         //  steady solver (simpleFoam), whose iterations are not time
         scalar deltaT_;
 
+        //- The dictionary as read, for messages that name its entries
+        dictionary dict_;
+
         //- Solid volume at the first step [m3], for the log's drift
         scalar solidVolume0_;
 
@@ -157,6 +160,9 @@ class suspensionMigration
 
         //- The case's NessSun model, or a FatalError saying what it is
         const viscosityModels::NessSun& model() const;
+
+        //- Stop, naming phiMax's entry, unless alpha lies below phiMax
+        void checkBelowPhiMax(const volScalarField& alpha) const;
 
         //- A scalar keyword in [lo, hi] (open ends as said)
         scalar readBounded
