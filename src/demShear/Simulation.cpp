@@ -392,15 +392,15 @@ void Simulation::writeResults() const {
   j["correlationLength"] = nullptr;
   const std::size_t windows = windowXi_.size();
   if (windows > 0) {
-    std::vector<double> r(corrSum_.size()), c(corrSum_.size());
-    for (std::size_t b = 0; b < r.size(); ++b) {
-      r[b] = (double(b) + 0.5) * kCorrelationBin;  // velocityCorrelation's bin centres
-      c[b] = corrSum_[b] / double(windows);
-    }
+    std::vector<double> r(corrSum_.size());
+    for (std::size_t b = 0; b < r.size(); ++b) r[b] = (double(b) + 0.5) * kCorrelationBin;  // velocityCorrelation's bin centres
+    auto overWindows = [windows](std::vector<double> sum) {
+      for (double& x : sum) x /= double(windows);
+      return sum;
+    };
+    const std::vector<double> c = overWindows(corrSum_);
     const Decay fit = correlationFit(r, c);
-    std::vector<double> cFree(corrSumNoRattlers_.size());
-    for (std::size_t b = 0; b < cFree.size(); ++b) cFree[b] = corrSumNoRattlers_[b] / double(windows);
-    const Decay fitFree = correlationFit(r, cFree);
+    const Decay fitFree = correlationFit(r, overWindows(corrSumNoRattlers_));
     if (std::isfinite(fit.xi)) j["correlationLength"] = fit.xi;
     std::vector<double> xs;
     for (double x : windowXi_)
@@ -491,6 +491,7 @@ namespace {
 // 5: samples and pair sums carry the dissipation and the mean spin
 // 6: three readings of the radial distributions; correlation windows back to back
 // 7: the list-build count, and a checksum of every byte at the end
+// 8: eq. 5 without the rattlers, and the rattlers' shares
 const char kMagic[] = "demShear-checkpoint-8";
 
 /// 64-bit FNV-1a of a byte range
