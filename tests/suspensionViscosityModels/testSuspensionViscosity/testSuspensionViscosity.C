@@ -411,10 +411,20 @@ int main(int argc, char *argv[])
         worst = max(worst, worst2);
     }
 
+    // every rank decides on the worst cell of all
+    reduce(worst, maxOp<scalar>());
+    reduce(ok, andOp<bool>());
     Info<< nl << (ok ? "PASS" : "FAIL") << ": worst relative error " << worst
         << " (tolerance " << tol << ")" << nl << endl;
 
-    return ok ? 0 : 1;
+    // The exit status must come from a FatalError: OpenFOAM's argList
+    // destructor ends the process with status 0 whatever main returns
+    if (!ok)
+    {
+        FatalErrorInFunction
+            << "the check failed (see above)" << exit(FatalError);
+    }
+    return 0;
 }
 
 
