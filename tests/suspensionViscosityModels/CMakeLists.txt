@@ -11,6 +11,19 @@ endforeach()
 add_test(NAME openfoam.homogeneousShear.readsSolidFraction COMMAND ${check} NessSun -readAlpha)
 add_test(NAME openfoam.homogeneousShear.parallel COMMAND ${check} --parallel NessSun)
 
+# The models' own strain rate (computed without cell-sized temporaries) is
+# OpenFOAM's strainRate() bit for bit, on meshes with every kind of patch,
+# serial and decomposed, and with a gradScheme other than Gauss linear
+set(checkRate ${CMAKE_CURRENT_SOURCE_DIR}/checkStrainRate)
+foreach(mesh box planar wedge)
+  add_test(NAME openfoam.strainRate.${mesh} COMMAND ${checkRate} ${mesh})
+endforeach()
+add_test(NAME openfoam.strainRate.boxParallel COMMAND ${checkRate} box --parallel)
+add_test(NAME openfoam.strainRate.wedgeParallel COMMAND ${checkRate} wedge --parallel)
+add_test(NAME openfoam.strainRate.leastSquares COMMAND ${checkRate} box --scheme leastSquares)
+add_test(NAME openfoam.strainRate.limitedWedge
+         COMMAND ${checkRate} wedge --scheme "cellLimited Gauss linear 1")
+
 # Bad input: each must stop with a message naming the key and what is allowed.
 # Entries are separated by commas here (checkModel turns them into ';').
 function(bad_input name pattern model entries)

@@ -127,7 +127,8 @@ void Foam::viscosityModels::NessSun::calcNu()
             const scalar gHat = max(gd*t0, gammaDotHatFloor);
             return lawNu
             (
-                suspension::evaluateNessSun(c, a, gHat, etaHat).sigmaHat, gHat
+                suspension::evaluateNessSunStress(c, a, gHat, etaHat).sigmaHat,
+                gHat
             );
         }
     );
@@ -137,8 +138,8 @@ void Foam::viscosityModels::NessSun::calcNu()
     // updated only at scheduled write times would be written stale (as 0)
     if (writeFields_ && particlePressure_.valid())
     {
-        const tmp<volScalarField> tsr(strainRate());
-        const volScalarField& sr = tsr();
+        // the strain rate updateNu has just computed
+        const volScalarField& sr = strainRate_;
 
         auto fill = [&](const scalar a, const scalar gd, const label i,
                         scalarField& P, scalarField& mu, scalarField& IV,
@@ -255,15 +256,16 @@ void Foam::viscosityModels::NessSun::particlePressure
     {
         scalar gHat = max(effectiveShearRate(gd)*t0, gammaDotHatFloor);
         suspension::NessSunState s =
-            suspension::evaluateNessSun(c, a, gHat, etaHat);
+            suspension::evaluateNessSunStress(c, a, gHat, etaHat);
         if (lawNu(s.sigmaHat, gHat) >= nuMax_)
         {
             gHat = gammaDotHatFloor;
-            s = suspension::evaluateNessSun(c, a, gHat, etaHat);
+            s = suspension::evaluateNessSunStress(c, a, gHat, etaHat);
         }
         const scalar x = mag(a - c.phiC);
         const scalar h = x > 0 ? min(dPhi, 0.5*x) : dPhi;
-        const scalar up = suspension::evaluateNessSun(c, a + h, gHat, etaHat).PHat;
+        const scalar up =
+            suspension::evaluateNessSunStress(c, a + h, gHat, etaHat).PHat;
         p = s.PHat*stressScale;
         dp = max((up - s.PHat)/h, scalar(0))*stressScale;
     };

@@ -172,8 +172,7 @@ class NessSun
         //  the dimensionless stress sigmaHat and rate gHat > 0
         scalar lawNu(const scalar sigmaHat, const scalar gHat) const
         {
-            return sigmaHat*law_.stressScale()*law_.timeScale()
-               /(law_.material().rho*gHat);
+            return sigmaHat*law_.nuScale()/gHat;
         }
 
 

@@ -13,6 +13,8 @@ License
 #include "suspensionViscosityModel.H"
 #include "surfaceFields.H"
 #include "OStringStream.H"
+#include "gaussGrad.H"
+#include "extrapolatedCalculatedFvPatchFields.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -241,6 +243,135 @@ Foam::viscosityModels::suspensionViscosityModel::newOutputField
 }
 
 
+bool Foam::viscosityModels::suspensionViscosityModel::gaussLinearGrad() const
+{
+    const ITstream& is = U_.mesh().gradScheme("grad(" + U_.name() + ')');
+    return
+        is.size() == 2
+     && is[0].isWord() && is[0].wordToken() == "Gauss"
+     && is[1].isWord() && is[1].wordToken() == "linear";
+}
+
+
+const Foam::volScalarField&
+Foam::viscosityModels::suspensionViscosityModel::updateStrainRate()
+{
+    if (!gaussLinearGrad())
+    {
+        // Any other scheme (leastSquares, limited, corrected...): the
+        // solver's own gradient, as viscosityModel::strainRate(). Forced
+        // assignment (==): a plain one would let constraint patches
+        // (symmetry, wedge) re-evaluate their values instead of copying.
+        strainRate_ == strainRate();
+        return strainRate_;
+    }
+
+    const fvMesh& mesh = U_.mesh();
+    if (!gradU_.valid())
+    {
+        // Patch types as fv::gaussGrad::gradf makes them: extrapolated on
+        // ordinary patches, the constraint types (processor, cyclic, wedge,
+        // empty, symmetry) where the mesh has them
+        gradU_.reset
+        (
+            new volTensorField
+            (
+                IOobject
+                (
+                    nu_.name() + ":gradU",
+                    U_.time().timeName(),
+                    U_.db(),
+                    IOobject::NO_READ,
+                    IOobject::NO_WRITE
+                ),
+                mesh,
+                dimensionedTensor(U_.dimensions()/dimLength, Zero),
+                extrapolatedCalculatedFvPatchField<tensor>::typeName
+            )
+        );
+    }
+    volTensorField& gradU = gradU_.ref();
+
+    // The Gauss linear gradient, with OpenFOAM's arithmetic in OpenFOAM's
+    // order (surfaceInterpolationScheme::dotInterpolate with the mesh
+    // weights, then fv::gaussGrad::gradf), so that the result is the same to
+    // the last bit; the face values are used as they are made instead of
+    // being stored in a surface field.
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const vectorField& Sf = mesh.Sf();
+    const surfaceScalarField& weights = mesh.weights();
+    const scalarField& w = weights;
+    const vectorField& Ui = U_.primitiveField();
+
+    tensorField& g = gradU.primitiveFieldRef();
+    g = Zero;
+
+    forAll(own, facei)
+    {
+        const label o = own[facei], n = nei[facei];
+        const vector Uf = w[facei]*(Ui[o] - Ui[n]) + Ui[n];
+        const tensor SfUf = Sf[facei]*Uf;
+        g[o] += SfUf;
+        g[n] -= SfUf;
+    }
+
+    forAll(mesh.boundary(), patchi)
+    {
+        const fvPatch& p = mesh.boundary()[patchi];
+        const labelUList& fc = p.faceCells();
+        const vectorField& pSf = mesh.Sf().boundaryField()[patchi];
+        const fvPatchVectorField& Up = U_.boundaryField()[patchi];
+
+        if (Up.coupled())
+        {
+            // patch-sized, not cell-sized
+            const tmp<vectorField> tUn(Up.patchNeighbourField());
+            const vectorField& Un = tUn();
+            const scalarField& pw = weights.boundaryField()[patchi];
+            forAll(p, facei)
+            {
+                const vector Uf =
+                    pw[facei]*Ui[fc[facei]] + (1.0 - pw[facei])*Un[facei];
+                g[fc[facei]] += pSf[facei]*Uf;
+            }
+        }
+        else
+        {
+            forAll(p, facei)
+            {
+                g[fc[facei]] += pSf[facei]*Up[facei];
+            }
+        }
+    }
+
+    g /= mesh.V().field();
+
+    gradU.correctBoundaryConditions();
+    fv::gaussGrad<vector>::correctBoundaryConditions(U_, gradU);
+
+    // sqrt(2)|symm(grad U)|, cell by cell and face by face
+    const scalar sqrt2 = sqrt(2.0);
+    scalarField& sr = strainRate_.primitiveFieldRef();
+    forAll(sr, celli)
+    {
+        sr[celli] = sqrt2*mag(symm(g[celli]));
+    }
+    volScalarField::Boundary& srBf = strainRate_.boundaryFieldRef();
+    forAll(srBf, patchi)
+    {
+        const tensorField& gp = gradU.boundaryField()[patchi];
+        fvPatchScalarField& srp = srBf[patchi];
+        forAll(srp, facei)
+        {
+            srp[facei] = sqrt2*mag(symm(gp[facei]));
+        }
+    }
+
+    return strainRate_;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::viscosityModels::suspensionViscosityModel::suspensionViscosityModel
@@ -272,7 +403,22 @@ Foam::viscosityModels::suspensionViscosityModel::suspensionViscosityModel
         ),
         U_.mesh(),
         dimensionedScalar(dimViscosity, Zero)
-    )
+    ),
+    keywords_(),
+    strainRate_
+    (
+        IOobject
+        (
+            name + ":strainRate",
+            U_.time().timeName(),
+            U_.db(),
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        U_.mesh(),
+        dimensionedScalar(dimless/dimTime, Zero)
+    ),
+    gradU_()
 {}
 
 

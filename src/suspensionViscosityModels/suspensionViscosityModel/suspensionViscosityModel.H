@@ -29,6 +29,12 @@ Description
       in log space so that it stays positive across orders of magnitude:
           nu = nuOld^(1 - nuRelax) nuNew^nuRelax.
     - The strain rate is OpenFOAM's own: gammaDot = sqrt(2) |symm(grad U)|.
+      It is computed into fields the model owns (the gradient face by face,
+      exactly as OpenFOAM's Gauss linear gradient, boundary correction
+      included), so that correct() allocates no cell-sized temporary: with
+      glibc's default allocator each such temporary can cost fresh page
+      faults. With any other gradScheme for grad(U) the solver's own
+      fvc::grad is called instead (same result, with its temporaries).
 
 Usage
     Common keywords of every \c <Model>Coeffs dictionary:
@@ -120,6 +126,12 @@ protected:
         //- The keywords of coeffs_ the model reads (readCoeff, noteKeyword)
         mutable wordHashSet keywords_;
 
+        //- The strain rate sqrt(2)|symm(grad U)| of the last update [1/s]
+        volScalarField strainRate_;
+
+        //- grad(U) of the last update, on the Gauss linear path [1/s]
+        autoPtr<volTensorField> gradU_;
+
 
     // Protected Member Functions
 
@@ -173,6 +185,14 @@ protected:
             const word& what
         ) const;
 
+        //- True if the case's scheme for grad(U) is exactly Gauss linear
+        bool gaussLinearGrad() const;
+
+        //- Compute strainRate_ from U: on the Gauss linear path into owned
+        //- fields (no cell-sized allocation), else with fvc::grad.
+        //- Identical to viscosityModel::strainRate() either way.
+        const volScalarField& updateStrainRate();
+
         //- Regularised strain rate from the raw one
         inline scalar effectiveShearRate(const scalar sr) const
         {
@@ -183,8 +203,10 @@ protected:
         //- where nuLaw is any callable (no virtual call per cell); applies
         //- the cap and the relaxation. The callable also gets the cell index
         //- (-1 on boundary faces) for models that store extra fields.
+        //- rateDependent false: a law of phi alone, which gets the rate
+        //- strainRate_ holds (zero) and no gradient is computed.
         template<class NuLaw>
-        void updateNu(const NuLaw& nuLaw);
+        void updateNu(const NuLaw& nuLaw, const bool rateDependent = true);
 
         //- Read the model's own coefficients (called by read())
         virtual void readModelCoeffs() = 0;
@@ -223,6 +245,12 @@ public:
 
 
     // Member Functions
+
+        //- The strain rate of the last correct() [1/s]
+        const volScalarField& lastStrainRate() const
+        {
+            return strainRate_;
+        }
 
         //- Return the laminar viscosity
         virtual tmp<volScalarField> nu() const

@@ -17,12 +17,14 @@ License
 template<class NuLaw>
 void Foam::viscosityModels::suspensionViscosityModel::updateNu
 (
-    const NuLaw& nuLaw
+    const NuLaw& nuLaw,
+    const bool rateDependent
 )
 {
     const volScalarField& alpha = solidFraction();
-    const tmp<volScalarField> tsr(strainRate());
-    const volScalarField& sr = tsr();
+    // a law of phi alone needs no gradient: strainRate_ stays as it was
+    const volScalarField& sr =
+        rateDependent ? updateStrainRate() : strainRate_;
 
     const bool relax = !firstUpdate_ && nuRelax_ < 1;
     const scalar cap = nuMax_;
