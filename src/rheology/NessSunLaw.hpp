@@ -139,17 +139,22 @@ inline double powPhi(double x, double b) noexcept {
 
 }  // namespace detail
 
-/// Evaluate the law at solid fraction phi, gammaDotHat >= 0 and etaHat >= 0.
-/// For gammaDotHat = 0 the shear stress is the yield stress mu0 PQS above
-/// phiC and zero below; the derivatives there are those of the limit from
-/// above where finite, and +infinity where the law's sqrt terms make them so.
-inline NessSunState evaluateNessSun(const NessSunCoefficients& c, double phi, double gHat,
-                                    double etaHat) noexcept {
+namespace detail {
+
+/// The law at one state point. Full = false computes only what a viscosity
+/// update needs (PHat, sigmaHat, mu, K and the terms), with the same
+/// arithmetic, so the two agree to the last bit; Full = true adds the
+/// derivatives, the contributions, IV, II, St and the regime. A template
+/// flag, not a run-time one: inlined into a cell loop, the lean variant
+/// carries none of the rest.
+template <bool Full>
+inline NessSunState evaluate(const NessSunCoefficients& c, double phi, double gHat,
+                             double etaHat) noexcept {
   NessSunState s;
   s.phi = phi;
   s.gammaDotHat = gHat;
   s.etaHat = etaHat;
-  s.St = etaHat > 0.0 ? gHat / etaHat : HUGE_VAL;
+  if (Full) s.St = etaHat > 0.0 ? gHat / etaHat : HUGE_VAL;
 
   const double x = std::fabs(phi - c.phiC);
   const bool above = phi >= c.phiC;
@@ -157,27 +162,32 @@ inline NessSunState evaluateNessSun(const NessSunCoefficients& c, double phi, do
 
   // Soft branch: present on both sides of phiC. At x = 0 the exponents
   // beta_soft = 0 of Table I give 1 (the soft branch is phi-independent).
-  const double xSc = (x > 0.0 || c.betaSoftC == 0.0) ? detail::powPhi(x, c.betaSoftC) : 0.0;
-  const double xSf = (x > 0.0 || c.betaSoftF == 0.0) ? detail::powPhi(x, c.betaSoftF) : 0.0;
+  // One power per distinct exponent: Table I's two soft (and two hard)
+  // exponents are equal.
+  const double xSc = (x > 0.0 || c.betaSoftC == 0.0) ? powPhi(x, c.betaSoftC) : 0.0;
+  const double xSf = c.betaSoftF == c.betaSoftC
+                         ? xSc
+                         : ((x > 0.0 || c.betaSoftF == 0.0) ? powPhi(x, c.betaSoftF) : 0.0);
   PressureTerms& t = s.terms;
   t.softContact = c.alphaSoftC * xSc * sqrtG;
   t.softFluid = c.alphaSoftF * etaHat * xSf * gHat;
   const double PSoft = t.soft();
   // d PSoft / d gHat
   const double dPSoft =
-      (gHat > 0.0 ? 0.5 * c.alphaSoftC * xSc / sqrtG : (xSc > 0.0 ? HUGE_VAL : 0.0)) +
-      c.alphaSoftF * etaHat * xSf;
+      !Full ? 0.0
+            : (gHat > 0.0 ? 0.5 * c.alphaSoftC * xSc / sqrtG : (xSc > 0.0 ? HUGE_VAL : 0.0)) +
+                  c.alphaSoftF * etaHat * xSf;
 
   PressureTerms& w = s.contributions;
   double P = 0.0, dP = 0.0;
   if (above) {
-    t.quasistatic = (x > 0.0) ? c.alphaQS * detail::powPhi(x, c.betaQS) : 0.0;
+    t.quasistatic = (x > 0.0) ? c.alphaQS * powPhi(x, c.betaQS) : 0.0;
     P = t.quasistatic + PSoft;
     dP = dPSoft;
-    w = t;
+    if (Full) w = t;
   } else {
-    const double xHc = detail::powPhi(x, c.betaHardC);
-    const double xHf = detail::powPhi(x, c.betaHardF);
+    const double xHc = powPhi(x, c.betaHardC);
+    const double xHf = c.betaHardF == c.betaHardC ? xHc : powPhi(x, c.betaHardF);
     t.hardContact = c.alphaHardC * xHc * gHat * gHat;
     t.hardFluid = c.alphaHardF * etaHat * xHf * gHat;
     const double PHard = t.hard();
@@ -187,12 +197,14 @@ inline NessSunState evaluateNessSun(const NessSunCoefficients& c, double phi, do
       // P is its share of the compliance 1/P, i.e. P/branch, and its terms
       // carry that share in proportion, so term * (P/branch)^2 adds up to P.
       P = PHard * PSoft / (PHard + PSoft);
-      const double wH = P / PHard, wS = P / PSoft;
-      dP = wH * wH * dPHard + (std::isinf(dPSoft) ? 0.0 : wS * wS * dPSoft);
-      w.hardContact = wH * wH * t.hardContact;
-      w.hardFluid = wH * wH * t.hardFluid;
-      w.softContact = wS * wS * t.softContact;
-      w.softFluid = wS * wS * t.softFluid;
+      if (Full) {
+        const double wH = P / PHard, wS = P / PSoft;
+        dP = wH * wH * dPHard + (std::isinf(dPSoft) ? 0.0 : wS * wS * dPSoft);
+        w.hardContact = wH * wH * t.hardContact;
+        w.hardFluid = wH * wH * t.hardFluid;
+        w.softContact = wS * wS * t.softContact;
+        w.softFluid = wS * wS * t.softFluid;
+      }
     } else {
       // gHat = 0: no stress below phiC; the hard branch controls the limit
       P = 0.0;
@@ -200,17 +212,20 @@ inline NessSunState evaluateNessSun(const NessSunCoefficients& c, double phi, do
     }
   }
   s.PHat = P;
-  s.dPHat = dP;
 
+  // K = I_V + alphaK I_I^2 = gHat (etaHat + alphaK gHat) / PHat: one division
+  const double alphaK = c.stressRatio.alphaK;
+  if (P > 0.0) s.K = gHat * (etaHat + alphaK * gHat) / P;
+  const StressRatioValue m = stressRatio(c.stressRatio, s.K);
+  s.mu = m.mu;
+  s.sigmaHat = m.mu * P;
+  if (!Full) return s;
+
+  s.dPHat = dP;
   if (P > 0.0) {
     s.IV = etaHat * gHat / P;
     s.II = gHat / std::sqrt(P);
   }
-  const double alphaK = c.stressRatio.alphaK;
-  s.K = s.IV + alphaK * s.II * s.II;
-  const StressRatioValue m = stressRatio(c.stressRatio, s.K);
-  s.mu = m.mu;
-  s.sigmaHat = m.mu * P;
 
   // d sigma/d g = P' (mu - K mu') + mu' (etaHat + 2 alphaK g); both brackets
   // are positive for both mu(K) laws, so sigma increases with the rate.
@@ -240,6 +255,25 @@ inline NessSunState evaluateNessSun(const NessSunCoefficients& c, double phi, do
   return s;
 }
 
+}  // namespace detail
+
+/// Evaluate the law at solid fraction phi, gammaDotHat >= 0 and etaHat >= 0.
+/// For gammaDotHat = 0 the shear stress is the yield stress mu0 PQS above
+/// phiC and zero below; the derivatives there are those of the limit from
+/// above where finite, and +infinity where the law's sqrt terms make them so.
+inline NessSunState evaluateNessSun(const NessSunCoefficients& c, double phi, double gHat,
+                                    double etaHat) noexcept {
+  return detail::evaluate<true>(c, phi, gHat, etaHat);
+}
+
+/// The same law, only PHat, sigmaHat, mu, K and the terms (the rest of the
+/// state is left zero): what a viscosity update calls per cell. Bit for bit
+/// the values evaluateNessSun gives.
+inline NessSunState evaluateNessSunStress(const NessSunCoefficients& c, double phi,
+                                          double gHat, double etaHat) noexcept {
+  return detail::evaluate<false>(c, phi, gHat, etaHat);
+}
+
 /// The law in SI units for one material: what the OpenFOAM models and the
 /// tutorials' semi-analytic solvers call.
 class NessSunLaw {
@@ -253,6 +287,7 @@ class NessSunLaw {
     t0_ = m.timeScale();
     stress_ = m.stressScale();
     etaHat_ = m.etaHat();
+    nuScale_ = stress_ * t0_ / m.rho;
   }
 
   const NessSunCoefficients& coefficients() const noexcept { return coeffs_; }
@@ -260,6 +295,8 @@ class NessSunLaw {
   double etaHat() const noexcept { return etaHat_; }
   double timeScale() const noexcept { return t0_; }     ///< sqrt(rho d^3/kn) [s]
   double stressScale() const noexcept { return stress_; }  ///< kn/d [Pa]
+  /// (kn/d) t0 / rho [m^2/s]: the kinematic viscosity is sigmaHat nuScale / gammaDotHat
+  double nuScale() const noexcept { return nuScale_; }
 
   /// Full state at solid fraction phi and shear rate gammaDot [1/s].
   NessSunState state(double phi, double gammaDot) const noexcept {
@@ -282,6 +319,7 @@ class NessSunLaw {
   double t0_ = 0.0;
   double stress_ = 0.0;
   double etaHat_ = 0.0;
+  double nuScale_ = 0.0;
 };
 
 }  // namespace suspension

@@ -268,8 +268,56 @@ TEST(NessSunLaw, SIUnitsFollowTheScalings) {
   EXPECT_NEAR(s.St / (1200.0 * 3.0 * 4e-8 / 0.05), 1.0, 1e-12);
   EXPECT_NEAR(law.shearStress(0.55, gammaDot) / (referenceSigma(0.55, gammaDot * t0, etaHat) * 50.0 / 2e-4),
               1.0, 1e-12);
+  // nu = sigma / (rho gammaDot) = sigmaHat nuScale / gammaDotHat
+  EXPECT_NEAR(law.nuScale() / ((50.0 / 2e-4) * t0 / 1200.0), 1.0, 1e-14);
   // I_V = etaF gammaDot / P in SI
   EXPECT_NEAR(s.IV / (0.05 * gammaDot / law.pressure(0.55, gammaDot)), 1.0, 1e-12);
   // I_I = gammaDot d / sqrt(P/rho) in SI
   EXPECT_NEAR(s.II / (gammaDot * 2e-4 / std::sqrt(law.pressure(0.55, gammaDot) / 1200.0)), 1.0, 1e-12);
+}
+
+// The lean variant a viscosity update calls gives the full one's values to
+// the last bit, with Table I and with coefficients whose four soft and hard
+// exponents all differ (so no power is shared) and the Trulsson mu(K).
+TEST(NessSunLaw, StressOnlyVariantAgreesBitForBit) {
+  NessSunCoefficients table;
+  NessSunCoefficients other;
+  other.betaHardC = -1.7;
+  other.betaHardF = -2.3;
+  other.betaSoftC = 0.4;
+  other.betaSoftF = 0.1;
+  other.betaQS = 0.8;
+  other.stressRatio.law = StressRatioLaw::Trulsson;
+  for (const NessSunCoefficients& c : {table, other}) {
+    for (double phi : {0.3, 0.55, 0.584, 0.585, 0.59, 0.66}) {
+      for (double g : {0.0, 1e-9, 1e-5, 1e-2, 0.7}) {
+        for (double eta : {0.0, 2.15e-3, 0.4}) {
+          const NessSunState full = evaluateNessSun(c, phi, g, eta);
+          const NessSunState lean = evaluateNessSunStress(c, phi, g, eta);
+          EXPECT_EQ(lean.PHat, full.PHat) << phi << " " << g << " " << eta;
+          EXPECT_EQ(lean.sigmaHat, full.sigmaHat) << phi << " " << g << " " << eta;
+          EXPECT_EQ(lean.mu, full.mu);
+          EXPECT_EQ(lean.K, full.K);
+        }
+      }
+    }
+  }
+}
+
+// Distinct exponents are each applied to their own term: eqs. 6a and 6c by
+// hand with std::pow, below and above phiC.
+TEST(NessSunLaw, DistinctExponentsEachApplyToTheirOwnTerm) {
+  NessSunCoefficients c;
+  c.betaHardC = -1.7;
+  c.betaHardF = -2.3;
+  c.betaSoftC = 0.4;
+  c.betaSoftF = 0.1;
+  const double g = 3e-3, eta = 2e-2;
+  for (double phi : {0.5, 0.62}) {
+    const double x = std::fabs(phi - 0.585);
+    const double soft = 0.099 * std::pow(x, 0.4) * std::sqrt(g) + 0.55 * eta * std::pow(x, 0.1) * g;
+    const double hard = 0.021 * std::pow(x, -1.7) * g * g + 0.02 * eta * std::pow(x, -2.3) * g;
+    const double P = phi > 0.585 ? 0.25 * std::pow(x, 2.0 / 3.0) + soft : hard * soft / (hard + soft);
+    EXPECT_NEAR(evaluateNessSunStress(c, phi, g, eta).PHat / P, 1.0, 1e-13) << phi;
+  }
 }

@@ -150,7 +150,8 @@ class phiLaw
                 {
                     const scalar etaR = law_.relativeViscosity(a);
                     return std::isfinite(etaR) ? nuF*etaR : cap;
-                }
+                },
+                false
             );
         }
 

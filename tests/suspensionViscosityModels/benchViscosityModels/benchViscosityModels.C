@@ -12,11 +12,15 @@ Application
     benchViscosityModels
 
 Description
-    Times viscosityModel::correct() of NessSun against OpenFOAM's own
-    CrossPowerLaw on the case's mesh, in one run, and prints both and the
-    ratio. The velocity is a non-uniform shear flow and the solid fraction
-    varies from cell to cell (0.45 to 0.65, across phiC), so that every
-    branch of the law is exercised.
+    Times viscosityModel::correct() of NessSun and of the five classic
+    phi-laws against OpenFOAM's own CrossPowerLaw on the case's mesh, in one
+    run, and prints each with ns per cell and the ratio to CrossPowerLaw;
+    beside them, the parts of NessSun's update: OpenFOAM's strainRate()
+    (fvc::grad with its temporaries) and the law alone (evaluateNessSun over
+    the cells' phi and rate, evaluateNessSunStress as the model calls it). The velocity is a
+    non-uniform shear flow and the solid fraction varies from cell to cell
+    (0.45 to 0.65, across phiC), so that every branch of the law is
+    exercised; the classic laws cap above their maximum packing.
 
 Usage
     benchViscosityModels [-repeat N]
@@ -26,12 +30,20 @@ Usage
 #include "fvCFD.H"
 #include "viscosityModel.H"
 #include "clockTime.H"
+#include "NessSunLaw.hpp"
+
+#include <functional>
 
 using namespace Foam;
 
 int main(int argc, char *argv[])
 {
     argList::addOption("repeat", "N", "calls of correct() per model (default 20)");
+    argList::addOption
+    (
+        "profile", "MODEL",
+        "only call MODEL's correct() -repeat times (to run under perf)"
+    );
     #include "setRootCase.H"
     #include "createTime.H"
     #include "createMesh.H"
@@ -66,13 +78,16 @@ int main(int argc, char *argv[])
     }
     alpha.correctBoundaryConditions();
 
+    // NessSun with the defaults of Table I; the material of a 0.1 mm sphere
+    // in water with a soft contact (etaHat of order 1e-3)
+    const scalar d = 1e-4, rho = 1000, kn = 1, nuF = 1e-6;
     dictionary nessSun;
     nessSun.add("transportModel", word("NessSun"));
     dictionary c1;
-    c1.add("d", 1e-4);
-    c1.add("rho", 1000.0);
-    c1.add("kn", 1.0);
-    c1.add("nuFluid", 1e-6);
+    c1.add("d", d);
+    c1.add("rho", rho);
+    c1.add("kn", kn);
+    c1.add("nuFluid", nuF);
     nessSun.add("NessSunCoeffs", c1);
 
     dictionary cross;
@@ -84,33 +99,115 @@ int main(int argc, char *argv[])
     c2.add("n", dimensionedScalar("n", dimless, 0.5));
     cross.add("CrossPowerLawCoeffs", c2);
 
-    auto timeModel = [&](const dictionary& d, const word& name)
+    auto classic = [&](const word& model)
     {
-        autoPtr<viscosityModel> model
-        (
-            viscosityModel::New("nu", d, U, phi)
-        );
-        model->correct();  // warm up
+        dictionary t;
+        t.add("transportModel", model);
+        dictionary c;
+        c.add("nuFluid", nuF);
+        c.add("aboveMaxPacking", word("cap"));
+        t.add(word(model + "Coeffs"), c);
+        return t;
+    };
+
+    // best and mean of `repeat` calls of f, after one call to warm up
+    auto timeIt = [&](const std::function<void()>& f, const word& name)
+    {
+        f();
         scalar best = GREAT, total = 0;
         for (label k = 0; k < repeat; ++k)
         {
             clockTime t;
-            model->correct();
+            f();
             const scalar s = t.elapsedTime();
             best = min(best, s);
             total += s;
         }
-        Info<< "  " << name << ": best " << 1e3*best << " ms, mean "
-            << 1e3*total/repeat << " ms per correct(), "
-            << 1e9*best/mesh.nCells() << " ns per cell" << endl;
+        Info<< "  " << name.c_str() << ": best " << 1e3*best << " ms, mean "
+            << 1e3*total/repeat << " ms, " << 1e9*best/mesh.nCells()
+            << " ns per cell";
         return best;
     };
 
-    Info<< nl << "viscosityModel::correct() on " << mesh.nCells() << " cells, best of "
-        << repeat << " calls" << endl;
-    const scalar tCross = timeModel(cross, "CrossPowerLaw");
-    const scalar tNess = timeModel(nessSun, "NessSun      ");
-    Info<< "  ratio NessSun/CrossPowerLaw: " << tNess/tCross << nl << endl;
+    auto timeModel = [&](const dictionary& dict, const word& name)
+    {
+        autoPtr<viscosityModel> model(viscosityModel::New("nu", dict, U, phi));
+        return timeIt([&]() { model->correct(); }, name);
+    };
+
+    if (args.found("profile"))
+    {
+        const word m(args.get<word>("profile"));
+        const dictionary dict
+        (
+            m == "NessSun" ? nessSun : m == "CrossPowerLaw" ? cross : classic(m)
+        );
+        timeModel(dict, m);
+        Info<< endl;
+        return 0;
+    }
+
+    Info<< nl << "viscosityModel::correct() on " << mesh.nCells()
+        << " cells, best of " << repeat << " calls" << endl;
+    const scalar tCross = timeModel(cross, "CrossPowerLaw          ");
+    Info<< endl;
+    auto ratio = [&](const scalar t)
+    {
+        Info<< ", " << t/tCross << " x CrossPowerLaw" << endl;
+    };
+    ratio(timeModel(nessSun, "NessSun                "));
+    for
+    (
+        const word m
+      : {"KriegerDougherty", "MaronPierce", "Eilers", "MorrisBoulay",
+         "BoyerGuazzelliPouliquen"}
+    )
+    {
+        ratio(timeModel(classic(m), m + word(string(23 - m.size(), ' '))));
+    }
+
+    // The parts of NessSun's update
+    Info<< "parts:" << endl;
+    {
+        autoPtr<viscosityModel> model(viscosityModel::New("nu", cross, U, phi));
+        ratio
+        (
+            timeIt
+            (
+                [&]() { tmp<volScalarField> sr(model->strainRate()); },
+                "OpenFOAM strainRate()  "
+            )
+        );
+    }
+    {
+        suspension::NessSunCoefficients c;
+        suspension::SuspensionMaterial mat;
+        mat.d = d; mat.rho = rho; mat.kn = kn; mat.etaF = rho*nuF;
+        const suspension::NessSunLaw law(c, mat);
+        const scalar t0 = law.timeScale(), etaHat = law.etaHat();
+        // the cells' dimensionless rates, from OpenFOAM's strainRate()
+        autoPtr<viscosityModel> model(viscosityModel::New("nu", cross, U, phi));
+        const scalarField gHat(model->strainRate()().primitiveField()*t0);
+        scalarField sigma(gHat.size());
+        ratio
+        (
+            timeIt
+            (
+                [&]()
+                {
+                    forAll(gHat, i)
+                    {
+                        sigma[i] = suspension::evaluateNessSunStress
+                        (
+                            c, alpha[i], max(gHat[i], 1e-30), etaHat
+                        ).sigmaHat;
+                    }
+                },
+                "NessSun law alone      "
+            )
+        );
+        Info<< "  (checksum " << gSum(sigma) << ")" << nl << endl;
+    }
 
     return 0;
 }
