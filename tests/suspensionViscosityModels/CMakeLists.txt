@@ -10,6 +10,13 @@ foreach(model NessSun NessSunTrulsson KriegerDougherty MaronPierce Eilers Morris
 endforeach()
 add_test(NAME openfoam.homogeneousShear.readsSolidFraction COMMAND ${check} NessSun -readAlpha)
 add_test(NAME openfoam.homogeneousShear.parallel COMMAND ${check} --parallel NessSun)
+# a uniform solid fraction (phi 0.57;) instead of a field: the law at 0.57
+# in every cell although the registered alpha.particles varies
+add_test(NAME openfoam.homogeneousShear.uniformPhi
+         COMMAND ${check} --entries "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, nuMax 1e30, phi 0.57," NessSun
+                 -uniformPhi 0.57)
+add_test(NAME openfoam.homogeneousShear.uniformPhiClassic
+         COMMAND ${check} --entries "nuFluid 1e-6, nuMax 1e30, phi 0.5," MaronPierce -uniformPhi 0.5)
 
 # The models' own strain rate (computed without cell-sized temporaries) is
 # OpenFOAM's strainRate() bit for bit, on meshes with every kind of patch,
@@ -75,6 +82,10 @@ bad_input(trulssonLimitsReversed "muT2 = 0.3 is below muT1 = 0.38" NessSun
           "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, stressRatioLaw Trulsson, muT2 0.3,")
 bad_input(nuMaxBelowTheSolvent "Entry 'nuMax' = 1e-07 .*out of range" NessSun
           "d 1e-4, rho 1000, kn 100, nuFluid 1e-6, nuMax 1e-7,")
+bad_input(uniformPhiAndPhiField "Both phi .*and phiField .*are given in" NessSun
+          "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, phi 0.6, phiField alpha.particles,")
+bad_input(uniformPhiOutOfRange "Entry 'phi' = 1.2 .*out of range" NessSun
+          "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, phi 1.2,")
 bad_input(badAboveMaxPackingMode "aboveMaxPacking clip in .*EilersCoeffs" Eilers
           "nuFluid 1e-6, aboveMaxPacking clip,")
 

@@ -111,6 +111,11 @@ Foam::scalar Foam::viscosityModels::suspensionViscosityModel::readCoeff
 const Foam::volScalarField&
 Foam::viscosityModels::suspensionViscosityModel::solidFraction() const
 {
+    if (uniformPhi_.valid())
+    {
+        return uniformPhi_();
+    }
+
     const fvMesh& mesh = U_.mesh();
 
     if (!mesh.foundObject<volScalarField>(phiFieldName_))
@@ -152,8 +157,9 @@ Foam::viscosityModels::suspensionViscosityModel::solidFraction() const
                 << ") is not registered by the solver or a function object"
                 << " and there is no file " << io.objectPath() << nl
                 << "    Provide " << io.objectPath()
-                << " (e.g. with setFields) or set phiField to an existing"
-                << " volScalarField." << nl
+                << " (e.g. with setFields), set phiField to an existing"
+                << " volScalarField, or give a uniform solid fraction"
+                << " instead: phi <value>;" << nl
                 << exit(FatalIOError);
         }
 
@@ -385,6 +391,7 @@ Foam::viscosityModels::suspensionViscosityModel::suspensionViscosityModel
     viscosityModel(name, viscosityProperties, U, phi),
     coeffs_(),
     phiFieldName_("alpha.particles"),
+    uniformPhi_(),
     nuFluid_(0),
     shearRateMin_(0),
     nuMax_(VGREAT),
@@ -444,6 +451,43 @@ bool Foam::viscosityModels::suspensionViscosityModel::read
     keywords_.clear();
     noteKeyword("phiField");
     noteKeyword("writeFields");
+    if (coeffs_.found("phi", keyType::LITERAL))
+    {
+        if (coeffs_.found("phiField", keyType::LITERAL))
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << "Both phi (a uniform solid fraction) and phiField (a"
+                << " field) are given in " << coeffs_.name() << nl
+                << "    Give exactly one of the two." << nl
+                << exit(FatalIOError);
+        }
+        const scalar phiUniform =
+            readCoeff("phi", dimless, 0, 1, false, true);
+        if (!uniformPhi_.valid())
+        {
+            uniformPhi_.reset
+            (
+                new volScalarField
+                (
+                    IOobject
+                    (
+                        nu_.name() + ":phi",
+                        U_.time().timeName(),
+                        U_.db(),
+                        IOobject::NO_READ,
+                        IOobject::NO_WRITE
+                    ),
+                    U_.mesh(),
+                    dimensionedScalar(dimless, Zero)
+                )
+            );
+        }
+        uniformPhi_.ref() == dimensionedScalar("phi", dimless, phiUniform);
+    }
+    else
+    {
+        uniformPhi_.clear();
+    }
     phiFieldName_ = coeffs_.getOrDefault<word>("phiField", "alpha.particles");
     if (phiFieldName_ == "phi")
     {

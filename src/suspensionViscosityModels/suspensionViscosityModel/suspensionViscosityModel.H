@@ -14,6 +14,8 @@ Class
 Description
     Abstract base of the suspension viscosity models: what they share.
 
+    - The solid fraction: uniform (keyword \c phi, e.g. phi 0.6;) or a field.
+      Exactly one of \c phi and \c phiField may be given.
     - The solid volume fraction field (keyword \c phiField, default
       \c alpha.particles; the face flux of the solvers is called \c phi, so the
       solid fraction cannot be). It is looked up in the mesh's registry; if no
@@ -42,6 +44,7 @@ Usage
         Property     | Description                                | Required | Default
         nuFluid      | kinematic viscosity of the fluid [m2/s]    | yes      |
         phiField     | name of the solid fraction field           | no       | alpha.particles
+        phi          | a uniform solid fraction instead, [0, 1)   | no       |
         shearRateMin | strain-rate regularisation [1/s]           | no       | 0
         nuMax        | cap on the viscosity [m2/s]                | no       | 1e6 nuFluid
         nuRelax      | under-relaxation of nu updates, (0, 1]     | no       | 1
@@ -101,6 +104,10 @@ protected:
 
         //- Name of the solid volume fraction field
         word phiFieldName_;
+
+        //- The solid fraction when the case gives a uniform one (keyword
+        //- phi instead of phiField): a field the model owns
+        autoPtr<volScalarField> uniformPhi_;
 
         //- Kinematic viscosity of the suspending fluid [m2/s]
         scalar nuFluid_;

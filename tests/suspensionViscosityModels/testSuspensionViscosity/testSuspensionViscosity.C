@@ -30,7 +30,7 @@ Description
 
 Usage
     testSuspensionViscosity [-tol 1e-12] [-reread] [-readAlpha]
-        [-phiRange "(0.4 0.64)"]
+        [-phiRange "(0.4 0.64)"] [-uniformPhi 0.55]
 
     -readAlpha: do not create the solid fraction here; the model must read
     it from the time directory (and register it).
@@ -232,13 +232,15 @@ scalar compare
     const volScalarField& alpha,
     const volScalarField& sr,
     const std::function<scalar(scalar, scalar)>& nuLaw,
-    const scalar G
+    const scalar G,
+    const scalar uniformPhi
 )
 {
     scalar worst = 0;
     forAll(nu, celli)
     {
-        const scalar expected = nuLaw(alpha[celli], G);
+        const scalar a = uniformPhi >= 0 ? uniformPhi : alpha[celli];
+        const scalar expected = nuLaw(a, G);
         const scalar err = mag(nu[celli] - expected)/mag(expected);
         worst = max(worst, err);
         // the strain rate OpenFOAM computed must be G in every cell
@@ -267,6 +269,12 @@ int main(int argc, char *argv[])
         " the model's limit)"
     );
     argList::addBoolOption("reread", "also test re-reading the dictionary");
+    argList::addOption
+    (
+        "uniformPhi", "scalar",
+        "the case gives this uniform phi (keyword phi): expect the law at"
+        " it, while the registered alpha.particles differs from cell to cell"
+    );
     argList::addBoolOption
     (
         "readAlpha",
@@ -278,6 +286,7 @@ int main(int argc, char *argv[])
     #include "createMesh.H"
 
     const scalar tol = args.getOrDefault<scalar>("tol", 1e-12);
+    const scalar uniformPhi = args.getOrDefault<scalar>("uniformPhi", -1);
 
     volVectorField U
     (
@@ -359,7 +368,7 @@ int main(int argc, char *argv[])
             (
                 Foam::sqrt(2.0)*mag(symm(fvc::grad(U)))
             );
-            const scalar err = compare(nu, alpha, sr, nuLaw, G);
+            const scalar err = compare(nu, alpha, sr, nuLaw, G, uniformPhi);
             Info<< label << ": gammaDot " << G << " 1/s (gammaDotHat "
                 << gHat << "): max relative error " << err << endl;
             worst = max(worst, err);
