@@ -7,6 +7,8 @@
 //   planar Couette:  tau uniform, tau = sigma(phi, U/H), U linear
 //   channel:         tau(s) = rho G s at distance s from the centreline
 //                    (G: kinematic pressure gradient), U(y) = int_0^y gd dy
+//   pipe:            tau(r) = rho G r / 2, U(r) = int_r^R gd dr, and the
+//                    flow rate Q = pi int_0^R r^2 gd dr against rho G
 //   Taylor-Couette:  tau(r) = T/(2 pi r^2) per unit length; omega(r) =
 //                    int_r^Ro gd(tau(r'))/r' dr', with the torque T set by
 //                    omega(Ri) = Omega
@@ -76,6 +78,44 @@ class ChannelProfile {
   const NessSunLaw& law_;
   double phi_, G_, h_;
   double tauWall_ = 0.0, sYield_ = 0.0;
+};
+
+/// Pressure-driven flow in a pipe of radius R (the Buckingham-Reiner problem
+/// for this law), driven by the kinematic pressure gradient G [m/s^2]:
+/// tau(r) = rho G r / 2, a plug r < rPlug = 2 tau_y/(rho G) above phiC, and
+///   U(r) = int_max(r, rPlug)^R gd(tau(s)) ds,
+///   Q = int_0^R 2 pi r U dr = pi int_rPlug^R r^2 gd(tau(r)) dr
+/// (by parts, with U(R) = 0). Delta p / L = rho G.
+class PipeProfile {
+ public:
+  PipeProfile(const NessSunLaw& law, double phi, double G, double R)
+      : law_(law), phi_(phi), G_(G), R_(R) {
+    const double rho = law.material().rho;
+    tauWall_ = 0.5 * rho * G * R;
+    rPlug_ = std::min(R, 2.0 * law.yieldStress(phi) / (rho * G));
+  }
+
+  double wallShearStress() const { return tauWall_; }  ///< [Pa]
+  double plugRadius() const { return rPlug_; }          ///< [m]
+  double pressureGradient() const { return law_.material().rho * G_; }  ///< -dp/dx [Pa/m]
+  double shearRateAt(double r) const {
+    return shearRateForStress(law_, phi_, 0.5 * law_.material().rho * G_ * r);
+  }
+  /// U at radius r in [0, R]
+  double velocity(double r) const {
+    auto gd = [this](double s) { return shearRateAt(s); };
+    return integrate(gd, std::max(std::fabs(r), rPlug_), R_);
+  }
+  /// Volume flow rate [m^3/s]
+  double flowRate() const {
+    auto f = [this](double r) { return r * r * shearRateAt(r); };
+    return M_PI * integrate(f, rPlug_, R_);
+  }
+
+ private:
+  const NessSunLaw& law_;
+  double phi_, G_, R_;
+  double tauWall_ = 0.0, rPlug_ = 0.0;
 };
 
 /// Wide-gap Taylor-Couette flow, inner cylinder radius Ri rotating at Omega

@@ -8,6 +8,11 @@
 //   suspensionProfiles channelMigration --coeffs C --phi 0.55 --G 2.3 --h 5e-3
 //       [--foam-y Y --foam-u U --foam-phi PHI --csv out.csv --tol-u 0.01 --tol-phi 0.01]
 //       (the steady state of shear-induced migration, --phi the mean)
+//   suspensionProfiles pipe --coeffs C --phi 0.6 --G 46 --R 5e-3
+//       [--foam-y C --foam-u U --foam-v V --csv out.csv --tol-u 0.01 --tol-q 0.01]
+//       (axisymmetric pipe along x: the profile and the flow rate)
+//   suspensionProfiles pipeCurve --coeffs C --phi 0.6 --R 5e-3 --G 30 46 80 [--csv out.csv]
+//       (the pump curve: dp/dx = rho G against Q)
 //
 // C is constant/transportProperties as `foamDictionary -expand` prints it
 // (so #include'd coefficient files count); its NessSunCoeffs are used.
@@ -38,6 +43,7 @@ struct Comparison {
   std::string foamY, foamU, foamTau, foamNu, csv;
   double tolU = -1.0, tolTau = -1.0;
   int radialComponent = -1;  // for Taylor-Couette: positions are (x, y)
+  bool axial = false;        // for the pipe: r = hypot(y, z), velocity ux
 };
 
 // The indices of pos in increasing order (OpenFOAM's cells need not be)
@@ -107,6 +113,11 @@ int compare(const Comparison& c, const std::function<double(double)>& exact, dou
       pos.push_back(r);
       u.push_back((-y[i] * ux[i] + x[i] * uy[i]) / r);
     }
+  } else if (c.axial) {
+    // pipe along x: r from (y, z), axial velocity ux
+    const auto y = foamComponent(cText, 1), z = foamComponent(cText, 2);
+    for (size_t i = 0; i < y.size(); ++i) pos.push_back(std::hypot(y[i], z[i]));
+    u = foamComponent(uText, 0);
   } else {
     pos = foamComponent(cText, 1);
     u = foamComponent(uText, velComponent);
@@ -221,6 +232,26 @@ int main(int argc, char** argv) {
   tc->add_option("--Ro", Ro, "outer radius [m]")->required()->check(CLI::PositiveNumber);
   tc->add_option("--omega", omega, "inner angular velocity [rad/s]")->required()->check(CLI::PositiveNumber);
 
+  double R = 0.0, tolQ = -1.0;
+  std::string foamV;
+  CLI::App* pi = app.add_subcommand("pipe", "pressure-driven pipe flow along x, wall at r = R (axisymmetric)");
+  common(pi);
+  pi->add_option("--G", G, "kinematic pressure gradient [m/s^2]")->required()->check(CLI::PositiveNumber);
+  pi->add_option("--R", R, "pipe radius [m]")->required()->check(CLI::PositiveNumber);
+  pi->add_option("--foam-v", foamV, "OpenFOAM cell volumes (foamDictionary -value of V): Q = pi R^2 <U>_V");
+  pi->add_option("--tol-q", tolQ, "fail above this relative flow-rate error");
+
+  std::vector<double> Gs;
+  std::string curveCsv;
+  CLI::App* pc = app.add_subcommand("pipeCurve", "the pump curve: Delta p/L against Q in the pipe, one row per G");
+  pc->add_option("--coeffs", coeffsFile, "transportProperties as printed by foamDictionary -expand")
+      ->required()
+      ->check(CLI::ExistingFile);
+  pc->add_option("--phi", phi, "uniform solid fraction [-]")->required()->check(CLI::Range(0.0, 1.0));
+  pc->add_option("--R", R, "pipe radius [m]")->required()->check(CLI::PositiveNumber);
+  pc->add_option("--G", Gs, "kinematic pressure gradients [m/s^2]")->required()->check(CLI::PositiveNumber);
+  pc->add_option("--csv", curveCsv, "write G, dpdx, Q, wall shear stress, plug radius");
+
   std::string foamPhi;
   double tolPhi = -1.0;
   CLI::App* mi = app.add_subcommand("channelMigration",
@@ -245,6 +276,39 @@ int main(int argc, char** argv) {
                   100.0 * p.plugHalfWidth() / h);
       describe(law, phi, p.shearRateAt(h), "at the wall");
       return compare(cmp, [&](double y) { return p.velocity(y); }, p.wallShearStress(), rho, "y", 0);
+    }
+    if (pi->parsed()) {
+      const PipeProfile p(law, phi, G, R);
+      const double Q = p.flowRate();
+      std::printf("pipe: phi %.4g, dp/dx %.6g Pa/m, flow rate %.6g m3/s, yield stress %.6g Pa, wall shear stress %.6g Pa, plug radius %.4g m (%.1f%% of R)\n",
+                  phi, p.pressureGradient(), Q, law.yieldStress(phi), p.wallShearStress(),
+                  p.plugRadius(), 100.0 * p.plugRadius() / R);
+      describe(law, phi, p.shearRateAt(R), "at the wall");
+      cmp.axial = true;
+      int status = compare(cmp, [&](double r) { return p.velocity(r); }, p.wallShearStress(), rho, "r", 0);
+      if (!foamV.empty() && !cmp.foamU.empty()) {
+        const auto v = foamNumbers(readText(foamV));
+        const auto u = foamComponent(readText(cmp.foamU), 0);
+        if (v.size() != u.size()) throw std::runtime_error("--foam-v and --foam-u differ in length");
+        double vu = 0.0, vt = 0.0;
+        for (size_t i = 0; i < v.size(); ++i) vu += v[i] * u[i], vt += v[i];
+        const double qFoam = M_PI * R * R * vu / vt, err = std::fabs(qFoam - Q) / Q;
+        std::printf("flow rate: OpenFOAM %.6g m3/s, semi-analytic %.6g m3/s, relative error %.3e\n", qFoam, Q, err);
+        if (!withinTolerance("flow rate", err, tolQ) && status == 0) status = 1;
+      }
+      return status;
+    }
+    if (pc->parsed()) {
+      Csv csv("G,dpdx,Q,tauWall,rPlug");
+      std::printf("pipeCurve: phi %.4g, R %.4g m, yield stress %.6g Pa\n%12s %14s %14s %12s\n", phi, R,
+                  law.yieldStress(phi), "G [m/s2]", "dp/dx [Pa/m]", "Q [m3/s]", "rPlug/R");
+      for (double g : Gs) {
+        const PipeProfile p(law, phi, g, R);
+        csv.row({g, p.pressureGradient(), p.flowRate(), p.wallShearStress(), p.plugRadius()});
+        std::printf("%12.6g %14.6g %14.6g %12.4f\n", g, p.pressureGradient(), p.flowRate(), p.plugRadius() / R);
+      }
+      csv.write(curveCsv);
+      return 0;
     }
     if (mi->parsed()) {
       const ChannelMigrationProfile p(law, phi, G, h);

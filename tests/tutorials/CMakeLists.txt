@@ -5,6 +5,12 @@ add_test(NAME tutorials.channel.viscous COMMAND ${run} channel viscous -cells 40
 add_test(NAME tutorials.channel.inertial COMMAND ${run} channel inertial -cells 40 -tol-u 2e-3 -tol-tau 1e-6)
 add_test(NAME tutorials.channel.plug COMMAND ${run} channel plug -cells 80 -tol-u 3e-2 -tol-tau 1e-4)
 add_test(NAME tutorials.channel.parallel COMMAND ${run} channel inertial -cells 40 -parallel -tol-u 2e-3 -tol-tau 1e-6)
+# pipe (axisymmetric wedge): the profile and the flow rate against the
+# semi-analytic pump curve (40 cells; tolerances from tutorials/pipe's mesh
+# table), and decomposed on 2 ranks (split along r)
+add_test(NAME tutorials.pipe.phi50 COMMAND ${run} pipe phi50 -G 1 -cells 40 -iterations 5000 -tol-u 5e-4 -tol-q 5e-4)
+add_test(NAME tutorials.pipe.phi60 COMMAND ${run} pipe phi60 -G 80 -cells 40 -iterations 20000 -tol-u 1e-2 -tol-q 6e-3)
+add_test(NAME tutorials.pipe.parallel COMMAND ${run} pipe phi60 -G 80 -cells 40 -iterations 20000 -parallel -tol-u 1e-2 -tol-q 6e-3)
 # planar Couette: the profile is exact on any mesh; the wall shear stress is
 # sigma_xy(phi, U/H) of the law, computed by OpenFOAM's wallShearStress
 add_test(NAME tutorials.planarCouette COMMAND ${run} planarCouette -cells 10 -tol-u 1e-10 -tol-tau 1e-5)
