@@ -122,7 +122,7 @@ void Foam::viscosityModels::NessSun::calcNu()
 
     updateNu
     (
-        [&](const scalar a, const scalar gd, const label)
+        [&](const scalar a, const scalar gd)
         {
             const scalar gHat = max(gd*t0, gammaDotHatFloor);
             return lawNu

@@ -146,7 +146,7 @@ class phiLaw
             const scalar cap = nuMax_;
             updateNu
             (
-                [&](const scalar a, const scalar, const label)
+                [&](const scalar a, const scalar)
                 {
                     const scalar etaR = law_.relativeViscosity(a);
                     return std::isfinite(etaR) ? nuF*etaR : cap;

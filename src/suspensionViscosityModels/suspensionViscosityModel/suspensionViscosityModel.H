@@ -208,8 +208,7 @@ protected:
 
         //- Set nu cell by cell and face by face from nuLaw(phi, gammaDotEff),
         //- where nuLaw is any callable (no virtual call per cell); applies
-        //- the cap and the relaxation. The callable also gets the cell index
-        //- (-1 on boundary faces) for models that store extra fields.
+        //- the cap and the relaxation.
         //- rateDependent false: a law of phi alone, which gets the rate
         //- strainRate_ holds (zero) and no gradient is computed.
         template<class NuLaw>

@@ -48,7 +48,7 @@ void Foam::viscosityModels::suspensionViscosityModel::updateNu
     {
         nuI[celli] = blend
         (
-            nuLaw(aI[celli], effectiveShearRate(srI[celli]), celli),
+            nuLaw(aI[celli], effectiveShearRate(srI[celli])),
             nuI[celli]
         );
     }
@@ -63,7 +63,7 @@ void Foam::viscosityModels::suspensionViscosityModel::updateNu
         {
             nup[facei] = blend
             (
-                nuLaw(ap[facei], effectiveShearRate(srp[facei]), label(-1)),
+                nuLaw(ap[facei], effectiveShearRate(srp[facei])),
                 nup[facei]
             );
         }
