@@ -1,5 +1,7 @@
 #include "Sweep.hpp"
 
+#include "io/FlowCurveTable.hpp"
+
 #include "Ranks.hpp"
 
 #include <atomic>
@@ -229,10 +231,7 @@ std::string runSweep(const SweepConfig& s, bool progress) {
   const std::string table = s.output + "/flowcurve.csv";
   writeAtomically(table, [&](std::ostream& o) {
     o.precision(10);
-    o << "phi,gammaDotHat,etaHat,St,seeds,sigmaXY,sigmaXY_err,sigmaXY_contact,sigmaXY_fluid,"
-         "sigmaXY_kinetic,P,P_err,P_contact,P_fluid,P_kinetic,mu,etaS,fabricA12_contact,"
-         "fabricA12_lubrication,correlationLength,sigmaXY_rxFy,sigmaXY_ryFx,coordinationNumber,"
-         "spinOverFlowRotation,dissipationImbalance\n";
+    o << flowCurve::header() << "\n";
     for (const auto& [key, acc] : groups) {
       const auto& [phi, g, eta] = key;
       const double n = double(acc.runs.size());
@@ -262,18 +261,37 @@ std::string runSweep(const SweepConfig& s, bool progress) {
         return [=](const nlohmann::json& j) { return val(j[a][b]["error"]); };
       };
       const double sT = mean(f("sigmaXYHat", "total")), pT = mean(f("PHat", "total"));
-      o << phi << "," << g << "," << eta << "," << (eta > 0 ? g / eta : std::nan("")) << "," << n << ","
-        << sT << "," << err(f("sigmaXYHat", "total"), fe("sigmaXYHat", "total")) << ","
-        << mean(f("sigmaXYHat", "contact")) << "," << mean(f("sigmaXYHat", "fluid")) << ","
-        << mean(f("sigmaXYHat", "kinetic")) << "," << pT << "," << err(f("PHat", "total"), fe("PHat", "total"))
-        << "," << mean(f("PHat", "contact")) << "," << mean(f("PHat", "fluid")) << ","
-        << mean(f("PHat", "kinetic")) << "," << sT / pT << "," << (eta > 0 ? sT / (eta * g) : std::nan(""))
-        << "," << mean(f("fabricA12", "contact")) << "," << mean(f("fabricA12", "lubrication")) << ","
-        << mean([&](const nlohmann::json& j) { return val(j["correlationLength"]); }) << ","
-        << mean(f("sigmaXYHat_rxFy", "total")) << "," << mean(f("sigmaXYHat_ryFx", "total")) << ","
-        << mean([&](const nlohmann::json& j) { return val(j["coordinationNumber"]["mean"]); }) << ","
-        << mean([&](const nlohmann::json& j) { return val(j["spinOverFlowRotation"]["mean"]); }) << ","
-        << mean(f("dissipation", "imbalance")) << "\n";
+      auto scalar = [&](const char* a) { return mean([=](const nlohmann::json& j) { return val(j[a]); }); };
+      auto meanOf = [&](const char* a) { return mean([=](const nlohmann::json& j) { return val(j[a]["mean"]); }); };
+      using namespace flowCurve;
+      std::array<double, Count> row;
+      row[Phi] = phi;
+      row[GammaDotHat] = g;
+      row[EtaHat] = eta;
+      row[St] = eta > 0 ? g / eta : std::nan("");
+      row[Seeds] = n;
+      row[SigmaXY] = sT;
+      row[SigmaXYErr] = err(f("sigmaXYHat", "total"), fe("sigmaXYHat", "total"));
+      row[SigmaXYContact] = mean(f("sigmaXYHat", "contact"));
+      row[SigmaXYFluid] = mean(f("sigmaXYHat", "fluid"));
+      row[SigmaXYKinetic] = mean(f("sigmaXYHat", "kinetic"));
+      row[P] = pT;
+      row[PErr] = err(f("PHat", "total"), fe("PHat", "total"));
+      row[PContact] = mean(f("PHat", "contact"));
+      row[PFluid] = mean(f("PHat", "fluid"));
+      row[PKinetic] = mean(f("PHat", "kinetic"));
+      row[Mu] = sT / pT;
+      row[EtaS] = eta > 0 ? sT / (eta * g) : std::nan("");
+      row[FabricA12Contact] = mean(f("fabricA12", "contact"));
+      row[FabricA12Lubrication] = mean(f("fabricA12", "lubrication"));
+      row[CorrelationLength] = scalar("correlationLength");
+      row[SigmaXYrxFy] = mean(f("sigmaXYHat_rxFy", "total"));
+      row[SigmaXYryFx] = mean(f("sigmaXYHat_ryFx", "total"));
+      row[CoordinationNumber] = meanOf("coordinationNumber");
+      row[SpinOverFlowRotation] = meanOf("spinOverFlowRotation");
+      row[DissipationImbalance] = mean(f("dissipation", "imbalance"));
+      for (std::size_t k = 0; k < Count; ++k) o << (k ? "," : "") << row[k];
+      o << "\n";
     }
   });
   return table;

@@ -1,13 +1,16 @@
-// Sweeps: ensembles over seeds and resuming.
+// Sweeps: ensembles over seeds, resuming, and the table they write.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "Sweep.hpp"
 #include "analysis/Fit.hpp"
+#include "io/FlowCurveTable.hpp"
 
 using namespace demShear;
 
@@ -99,4 +102,42 @@ TEST(Sweep, CorruptSummaryIsRunAgain) {
   std::ifstream in(summary);
   EXPECT_NO_THROW(nlohmann::json::parse(in));
   EXPECT_EQ(readFlowCurve(table).size(), 1u);
+}
+
+// The table's header is the schema's (io/FlowCurveTable.hpp), every row fills
+// every column, and the columns named in the schema hold what their names
+// say, read back here from the runs' summary.json by hand.
+TEST(Sweep, TableColumnsAreTheSchemasAndHoldWhatTheySay) {
+  SweepConfig s = tinySweep("demShearTable");
+  s.phi = {0.5, 0.55};
+  const std::string table = runSweep(s, false);
+  std::ifstream in(table);
+  std::string head, line;
+  std::getline(in, head);
+  EXPECT_EQ(head, flowCurve::header());
+  std::map<double, std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream ss(line);
+    std::string f;
+    while (std::getline(ss, f, ',')) v.push_back(std::stod(f));
+    ASSERT_EQ(v.size(), std::size_t(flowCurve::Count)) << line;
+    rows[v[flowCurve::Phi]] = v;
+  }
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& entry : std::filesystem::directory_iterator(s.output + "/points")) {
+    std::ifstream js(entry.path() / "summary.json");
+    nlohmann::json j;
+    js >> j;
+    const std::vector<double>& v = rows.at(j["phi"].get<double>());
+    auto near = [](double a, double b) { return std::fabs(a - b) <= 1e-9 * std::fabs(b) + 1e-300; };
+    EXPECT_TRUE(near(v[flowCurve::GammaDotHat], 4e-2));
+    EXPECT_TRUE(near(v[flowCurve::St], 4e-2 / 2.15e-3));
+    EXPECT_EQ(v[flowCurve::Seeds], 1.0);
+    EXPECT_TRUE(near(v[flowCurve::SigmaXYContact], j["sigmaXYHat"]["contact"]["mean"].get<double>()));
+    EXPECT_TRUE(near(v[flowCurve::PFluid], j["PHat"]["fluid"]["mean"].get<double>()));
+    EXPECT_TRUE(near(v[flowCurve::Mu], v[flowCurve::SigmaXY] / v[flowCurve::P]));
+    EXPECT_TRUE(near(v[flowCurve::CoordinationNumber], j["coordinationNumber"]["mean"].get<double>()));
+    EXPECT_TRUE(near(v[flowCurve::FabricA12Lubrication], j["fabricA12"]["lubrication"]["mean"].get<double>()));
+  }
 }

@@ -1,6 +1,7 @@
 #include "Fit.hpp"
 
 #include "NessSunSchema.hpp"
+#include "io/FlowCurveTable.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -28,9 +29,11 @@ std::vector<FlowPoint> readFlowCurve(const std::string& path) {
       if (head[k] == name) return k;
     throw std::runtime_error(path + ": no column " + name);
   };
-  const std::size_t cPhi = col("phi"), cG = col("gammaDotHat"), cE = col("etaHat"),
-                    cS = col("sigmaXY"), cSe = col("sigmaXY_err"), cP = col("P"), cPe = col("P_err"),
-                    cF = col("sigmaXY_fluid");
+  using flowCurve::name;
+  const std::size_t cPhi = col(name(flowCurve::Phi)), cG = col(name(flowCurve::GammaDotHat)),
+                    cE = col(name(flowCurve::EtaHat)), cS = col(name(flowCurve::SigmaXY)),
+                    cSe = col(name(flowCurve::SigmaXYErr)), cP = col(name(flowCurve::P)),
+                    cPe = col(name(flowCurve::PErr)), cF = col(name(flowCurve::SigmaXYFluid));
   std::vector<FlowPoint> out;
   int lineNo = 1;
   while (std::getline(in, line)) {
@@ -47,7 +50,7 @@ std::vector<FlowPoint> readFlowCurve(const std::string& path) {
       }
     }
     if (v.size() < head.size()) throw std::runtime_error(path + ":" + std::to_string(lineNo) + ": too few columns");
-    const std::size_t cC = col("sigmaXY_contact");
+    const std::size_t cC = col(name(flowCurve::SigmaXYContact));
     // what a fit or a comparison needs of a row: a state point and finite stresses
     auto need = [&](std::size_t c, bool ok, const char* rule) {
       if (!ok)
