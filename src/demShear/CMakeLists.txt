@@ -35,5 +35,5 @@ else()
   message(STATUS "demShear: built without MPI (sweeps use the cores of one machine)")
 endif()
 
-add_executable(demShear main.cpp)
+add_executable(demShear main.cpp commands/Run.cpp commands/Calibration.cpp)
 target_link_libraries(demShear PRIVATE demShearCore CLI11::CLI11)
