@@ -539,7 +539,62 @@ std::string getString(std::istream& i) {
   return s;
 }
 
+// The two directions of Simulation::visitCheckpoint: the same calls write
+// or read the same bytes
+struct CheckpointWriter {
+  std::ostream& o;
+  template <class T>
+  void value(const T& v) { put(o, v); }
+  template <class T>
+  void vector(const std::vector<T>& v) { putVec(o, v); }
+  void dampers(const ForceField& ff) { putVec(o, ff.packDampers()); }
+};
+struct CheckpointReader {
+  std::istream& i;
+  template <class T>
+  void value(T& v) { get(i, v); }
+  template <class T>
+  void vector(std::vector<T>& v) { getVec(i, v); }
+  void dampers(ForceField& ff) {
+    std::vector<double> d;
+    getVec(i, d);
+    ff.unpackDampers(d);
+  }
+};
+
 }  // namespace
+
+// Format 8 (kMagic): after the magic, the fingerprint and the thread count,
+// these fields in this order. A field added here changes the format: bump
+// kMagic and say what it added in its history above.
+template <class Self, class IO>
+void Simulation::visitCheckpoint(Self& s, IO& io) {
+  io.value(s.step_);
+  io.value(s.box_.strain);
+  io.value(s.box_.L);
+  io.value(s.integ_.dt);
+  for (auto* v : {&s.p_.x, &s.p_.y, &s.p_.z, &s.p_.vx, &s.p_.vy, &s.p_.vz, &s.p_.wx, &s.p_.wy, &s.p_.wz,
+                  &s.p_.radius})
+    io.vector(*v);
+  io.vector(s.list_.rowStart);
+  io.vector(s.list_.partner);
+  io.vector(s.list_.margin);
+  io.vector(s.list_.range2);
+  io.vector(s.list_.workStart);
+  for (auto* v : {&s.list_.hx, &s.list_.hy, &s.list_.hz}) io.vector(*v);
+  for (auto* v : {&s.ff_.fx, &s.ff_.fy, &s.ff_.fz, &s.ff_.tx, &s.ff_.ty, &s.ff_.tz}) io.vector(*v);
+  io.dampers(s.ff_);
+  io.value(s.lastSums_);
+  io.vector(s.samples_);  // its length, then the samples: as written one by one before
+  io.vector(s.vbar_);
+  io.value(s.vbarSamples_);
+  io.vector(s.corrSum_);
+  io.vector(s.corrPairs_);
+  io.vector(s.windowXi_);
+  io.vector(s.corrSumNoRattlers_);
+  io.vector(s.rattlerSums_);
+  io.value(s.list_.builds);
+}
 
 void Simulation::writeCheckpoint(const std::string& path) const {
   // the body, then its checksum (a restart refuses a file whose bytes changed)
@@ -553,31 +608,8 @@ void Simulation::writeCheckpoint(const std::string& path) const {
     threads = omp_get_max_threads();
 #endif
     put(o, threads);
-    put(o, step_);
-    put(o, box_.strain);
-    put(o, box_.L);
-    put(o, integ_.dt);
-    for (auto* v : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz, &p_.radius})
-      putVec(o, *v);
-    putVec(o, list_.rowStart);
-    putVec(o, list_.partner);
-    putVec(o, list_.margin);
-    putVec(o, list_.range2);
-    putVec(o, list_.workStart);
-    for (auto* v : {&list_.hx, &list_.hy, &list_.hz}) putVec(o, *v);
-    for (auto* v : {&ff_.fx, &ff_.fy, &ff_.fz, &ff_.tx, &ff_.ty, &ff_.tz}) putVec(o, *v);
-    putVec(o, ff_.packDampers());
-    put(o, lastSums_);
-    put(o, std::uint64_t(samples_.size()));
-    for (const Sample& s : samples_) put(o, s);
-    putVec(o, vbar_);
-    put(o, vbarSamples_);
-    putVec(o, corrSum_);
-    putVec(o, corrPairs_);
-    putVec(o, windowXi_);
-    putVec(o, corrSumNoRattlers_);
-    putVec(o, rattlerSums_);
-    put(o, list_.builds);
+    CheckpointWriter w{o};
+    visitCheckpoint(*this, w);
   }
   const std::string bytes = body.str();
   const std::uint64_t sum = checksum(bytes.data(), bytes.size());
@@ -628,39 +660,12 @@ void Simulation::restart(const std::string& path) {
                    "demShear: warning: the checkpoint was written with %d threads, this run has %d: "
                    "the result will equal the uninterrupted run only to round-off\n",
                    threads, now);
-    get(in, step_);
-    get(in, box_.strain);
-    get(in, box_.L);
-    get(in, integ_.dt);
     p_.resize(0);
-    for (auto* v : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz, &p_.radius})
-      getVec(in, *v);
+    CheckpointReader r{in};
+    visitCheckpoint(*this, r);
     const std::size_t n = p_.x.size();
     for (auto* v : {&p_.mass, &p_.inertia, &p_.invMass, &p_.invInertia}) v->resize(n);
     for (std::size_t i = 0; i < n; ++i) p_.setRadius(i, p_.radius[i]);
-    getVec(in, list_.rowStart);
-    getVec(in, list_.partner);
-    getVec(in, list_.margin);
-    getVec(in, list_.range2);
-    getVec(in, list_.workStart);
-    for (auto* v : {&list_.hx, &list_.hy, &list_.hz}) getVec(in, *v);
-    for (auto* v : {&ff_.fx, &ff_.fy, &ff_.fz, &ff_.tx, &ff_.ty, &ff_.tz}) getVec(in, *v);
-    std::vector<double> dampers;
-    getVec(in, dampers);
-    ff_.unpackDampers(dampers);
-    get(in, lastSums_);
-    std::uint64_t ns;
-    get(in, ns);
-    samples_.resize(ns);
-    for (Sample& s : samples_) get(in, s);
-    getVec(in, vbar_);
-    get(in, vbarSamples_);
-    getVec(in, corrSum_);
-    getVec(in, corrPairs_);
-    getVec(in, windowXi_);
-    getVec(in, corrSumNoRattlers_);
-    getVec(in, rattlerSums_);
-    get(in, list_.builds);
   } catch (const ConfigError&) {
     throw;
   } catch (const std::exception& e) {

@@ -56,6 +56,10 @@ class Simulation {
   void writeCheckpoint(const std::string& path) const;
 
  private:
+  /// The state a checkpoint holds, each field once, in the file's order:
+  /// io is a writer (Self = const Simulation) or a reader (Self = Simulation)
+  template <class Self, class IO>
+  static void visitCheckpoint(Self& s, IO& io);
   void sample();
   void setIntervals();
   /// Refuse a strain that takes more steps than any run could
