@@ -27,6 +27,11 @@ RunConfig small(const std::string& out) {
   c.transientStrain = 0.0;
   c.sampleStrain = 0.01;
   c.checkpointStrain = 0.05;
+  // short velocity-correlation windows (strain 0.027 each, three in the run),
+  // so that the checkpoint at strain 0.05 comes after the first has been
+  // summed and a restart must carry those sums (with the default windows,
+  // longer than the run's strain, dropping them from the checkpoint passed)
+  c.correlationDisplacement = 0.05;
   c.output = (std::filesystem::temp_directory_path() / out).string();
   return c;
 }
