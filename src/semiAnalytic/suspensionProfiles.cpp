@@ -201,11 +201,16 @@ int main(int argc, char** argv) {
   double phi = 0.0;
   Comparison cmp;
 
-  auto common = [&](CLI::App* s) {
+  // the material and its solid fraction, which every subcommand needs
+  auto material = [&](CLI::App* s) {
     s->add_option("--coeffs", coeffsFile, "transportProperties as printed by foamDictionary -expand (its NessSunCoeffs are used)")
         ->required()
         ->check(CLI::ExistingFile);
     s->add_option("--phi", phi, "uniform solid fraction [-]")->required()->check(CLI::Range(0.0, 1.0));
+  };
+  // and OpenFOAM's fields to compare with, for the profile subcommands
+  auto common = [&](CLI::App* s) {
+    material(s);
     s->add_option("--foam-y", cmp.foamY, "OpenFOAM cell centres (foamDictionary -value of C)");
     s->add_option("--foam-u", cmp.foamU, "OpenFOAM velocity (foamDictionary -value of U)");
     s->add_option("--foam-tau", cmp.foamTau, "OpenFOAM wall shear stress on the wall patch");
@@ -244,10 +249,7 @@ int main(int argc, char** argv) {
   std::vector<double> Gs;
   std::string curveCsv;
   CLI::App* pc = app.add_subcommand("pipeCurve", "the pump curve: Delta p/L against Q in the pipe, one row per G");
-  pc->add_option("--coeffs", coeffsFile, "transportProperties as printed by foamDictionary -expand")
-      ->required()
-      ->check(CLI::ExistingFile);
-  pc->add_option("--phi", phi, "uniform solid fraction [-]")->required()->check(CLI::Range(0.0, 1.0));
+  material(pc);
   pc->add_option("--R", R, "pipe radius [m]")->required()->check(CLI::PositiveNumber);
   pc->add_option("--G", Gs, "kinematic pressure gradients [m/s^2]")->required()->check(CLI::PositiveNumber);
   pc->add_option("--csv", curveCsv, "write G, dpdx, Q, wall shear stress, plug radius");

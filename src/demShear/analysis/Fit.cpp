@@ -33,7 +33,8 @@ std::vector<FlowPoint> readFlowCurve(const std::string& path) {
   const std::size_t cPhi = col(name(flowCurve::Phi)), cG = col(name(flowCurve::GammaDotHat)),
                     cE = col(name(flowCurve::EtaHat)), cS = col(name(flowCurve::SigmaXY)),
                     cSe = col(name(flowCurve::SigmaXYErr)), cP = col(name(flowCurve::P)),
-                    cPe = col(name(flowCurve::PErr)), cF = col(name(flowCurve::SigmaXYFluid));
+                    cPe = col(name(flowCurve::PErr)), cF = col(name(flowCurve::SigmaXYFluid)),
+                    cC = col(name(flowCurve::SigmaXYContact));
   std::vector<FlowPoint> out;
   int lineNo = 1;
   while (std::getline(in, line)) {
@@ -50,7 +51,6 @@ std::vector<FlowPoint> readFlowCurve(const std::string& path) {
       }
     }
     if (v.size() < head.size()) throw std::runtime_error(path + ":" + std::to_string(lineNo) + ": too few columns");
-    const std::size_t cC = col(name(flowCurve::SigmaXYContact));
     // what a fit or a comparison needs of a row: a state point and finite stresses
     auto need = [&](std::size_t c, bool ok, const char* rule) {
       if (!ok)
