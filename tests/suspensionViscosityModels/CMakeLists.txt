@@ -97,3 +97,7 @@ add_test(NAME openfoam.writeFields COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkWrit
 add_test(NAME openfoam.homogeneousShear.capAboveMaxPacking
          COMMAND ${check} --entries "nuFluid 1e-6, nuMax 1e-3, aboveMaxPacking cap," KriegerDougherty
                  -phiRange "(0.5 0.7)")
+
+# decomposed checks take two cores each (see tests/tutorials/CMakeLists.txt)
+set_tests_properties(openfoam.homogeneousShear.parallel openfoam.strainRate.boxParallel
+                     openfoam.strainRate.wedgeParallel PROPERTIES PROCESSORS 2)

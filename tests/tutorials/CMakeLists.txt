@@ -36,3 +36,8 @@ add_test(NAME tutorials.demShear.reproductionQuick COMMAND ${run} demShear/repro
 add_test(NAME tutorials.channelMigration.phi45 COMMAND ${run} channelMigration phi45 -cells 40 -iterations 4000 -tol-phi 5e-3 -tol-u 5e-3 -tol-mass 1e-12)
 add_test(NAME tutorials.channelMigration.phi55 COMMAND ${run} channelMigration phi55 -cells 40 -iterations 4000 -tol-phi 5e-3 -tol-u 1e-2 -tol-mass 1e-12)
 add_test(NAME tutorials.channelMigration.parallel COMMAND ${run} channelMigration phi55 -cells 40 -iterations 4000 -parallel -tol-phi 5e-3 -tol-u 1e-2 -tol-mass 1e-12)
+
+# The decomposed runs take two cores each: ctest -j2 runs them alone, not
+# beside another (two mpirun jobs on two cores poll each other to a crawl)
+set_tests_properties(tutorials.channel.parallel tutorials.channelMigration.parallel tutorials.pipe.parallel
+                     PROPERTIES PROCESSORS 2)
