@@ -15,7 +15,8 @@ gtest_discover_tests(rheologyTests DISCOVERY_TIMEOUT 60)
 add_executable(migrationTests
   suspensionMigration/MigrationLawTest.cpp
   semiAnalytic/ChannelMigrationProfileTest.cpp
-  semiAnalytic/PipeProfileTest.cpp)
+  semiAnalytic/PipeProfileTest.cpp
+  semiAnalytic/SlumpPredictionTest.cpp)
 target_link_libraries(migrationTests PRIVATE rheology GTest::gtest_main)
 target_include_directories(migrationTests PRIVATE ${PROJECT_SOURCE_DIR}/src/suspensionMigration
                            ${PROJECT_SOURCE_DIR}/src/semiAnalytic)

@@ -260,6 +260,53 @@ class ChannelMigrationProfile {
   double PHat0_ = 0.0;
 };
 
+/// The shape at rest of a yield-stress material (yield stress tau_y, density
+/// rho) released from a cylinder of radius R0 and height H0 on a plate, with
+/// no inertia and no surface tension, in the two limits of Roussel & Coussot
+/// (J. Rheol. 49, 705, 2005):
+///  - spread (final height << final radius): the shallow layer is at yield on
+///    the plate, rho g h |dh/dr| = tau_y, so h(r) = sqrt(2 tau_y (R - r)/(rho g))
+///    and its volume 2 pi int_0^R r h dr = Omega gives
+///    R = (225 rho g Omega^2 / (128 pi^2 tau_y))^(1/5);
+///  - slump (Pashias et al. 1996): the column yields below the depth where its
+///    axial stress reaches sigma_y = c tau_y and each yielded layer spreads
+///    until it is at yield, s/H0 = 1 - c t (1 - ln(c t)), t = tau_y/(rho g H0),
+///    for c t < 1 (no slump above). Pashias took c = 2 (Tresca); a
+///    generalised-Newtonian model (stress 2 mu D, gammaDot = sqrt(2 D:D))
+///    yields in uniaxial compression at sqrt(3) tau_y (von Mises).
+class SlumpPrediction {
+ public:
+  SlumpPrediction(double tauY, double rho, double g, double R0, double H0)
+      : tauY_(tauY), rho_(rho), g_(g), R0_(R0), H0_(H0) {
+    if (!(tauY > 0 && rho > 0 && g > 0 && R0 > 0 && H0 > 0))
+      throw std::invalid_argument("SlumpPrediction: tau_y, rho, g, R0 and H0 must be positive");
+  }
+
+  double volume() const { return M_PI * R0_ * R0_ * H0_; }  ///< Omega [m^3]
+  /// t = tau_y / (rho g H0)
+  double dimensionlessYieldStress() const { return tauY_ / (rho_ * g_ * H0_); }
+
+  /// Final radius of the spread regime [m]
+  double spreadRadius() const {
+    const double omega = volume();
+    return std::pow(225.0 * rho_ * g_ * omega * omega / (128.0 * M_PI * M_PI * tauY_), 0.2);
+  }
+  /// Height of the spread layer at radius r [m] (0 beyond the spread radius)
+  double spreadHeight(double r) const {
+    const double R = spreadRadius();
+    return r < R ? std::sqrt(2.0 * tauY_ * (R - r) / (rho_ * g_)) : 0.0;
+  }
+
+  /// Final slump over the initial height, s/H0, yield in compression at c tau_y
+  double slump(double c) const {
+    const double ct = c * dimensionlessYieldStress();
+    return ct < 1.0 ? 1.0 - ct * (1.0 - std::log(ct)) : 0.0;
+  }
+
+ private:
+  double tauY_, rho_, g_, R0_, H0_;
+};
+
 }  // namespace suspension
 
 #endif

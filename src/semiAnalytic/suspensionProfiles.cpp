@@ -13,6 +13,10 @@
 //       (axisymmetric pipe along x: the profile and the flow rate)
 //   suspensionProfiles pipeCurve --coeffs C --phi 0.6 --R 5e-3 --G 30 46 80 [--csv out.csv]
 //       (the pump curve: dp/dx = rho G against Q)
+//   suspensionProfiles slump --coeffs C --phi 0.6 --R0 0.025 --H0 0.05
+//       [--foam-c C --foam-alpha A --csv shape.csv --regime spread --tol 0.05]
+//       (a cylinder released on a plate, axis along y: the shapes at rest of
+//       the spread and slump regimes, and OpenFOAM's front radius and height)
 //
 // C is constant/transportProperties as `foamDictionary -expand` prints it
 // (so #include'd coefficient files count); its NessSunCoeffs are used.
@@ -186,6 +190,63 @@ int compareMigration(const Comparison& c, const std::string& foamPhi, double tol
   return okPhi && okU ? 0 : 1;
 }
 
+// The shape of a VOF phase on an axisymmetric mesh about the y axis with the
+// plate at y = 0: the mesh's columns of cells (cells of one radius, r =
+// hypot(x, z)), each column's height h = sum alpha dy (the cells' faces
+// midway between centres, the first at y = 0), the front radius where the
+// bottom cells' alpha falls through 1/2 (the outermost crossing, linear
+// between centres), the height at the axis (the innermost column) and the
+// volume 2 pi sum r h dr of the whole cylinder.
+struct Shape {
+  std::vector<double> r, h;
+  double frontRadius = 0.0, axisHeight = 0.0, volume = 0.0;
+};
+
+Shape measureShape(const std::string& cText, const std::string& alphaText) {
+  const auto x = foamComponent(cText, 0), y = foamComponent(cText, 1), z = foamComponent(cText, 2);
+  const auto alpha = foamNumbers(alphaText);
+  if (x.size() != alpha.size())
+    throw std::runtime_error(std::to_string(x.size()) + " cell centres but " +
+                             std::to_string(alpha.size()) + " alpha values");
+  std::vector<double> rad(x.size());
+  for (size_t i = 0; i < x.size(); ++i) rad[i] = std::hypot(x[i], z[i]);
+  std::vector<size_t> order(x.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const double tol = 1e-9 * (1.0 + *std::max_element(rad.begin(), rad.end()));
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return std::fabs(rad[a] - rad[b]) > tol ? rad[a] < rad[b] : y[a] < y[b];
+  });
+  Shape s;
+  std::vector<double> bottom;  // alpha of each column's lowest cell
+  for (size_t k = 0; k < order.size();) {
+    size_t end = k;
+    while (end < order.size() && std::fabs(rad[order[end]] - rad[order[k]]) <= tol) ++end;
+    double face = 0.0, h = 0.0;
+    for (size_t j = k; j < end; ++j) {
+      const double top = 2.0 * y[order[j]] - face;
+      h += alpha[order[j]] * (top - face);
+      face = top;
+    }
+    s.r.push_back(rad[order[k]]);
+    s.h.push_back(h);
+    bottom.push_back(alpha[order[k]]);
+    k = end;
+  }
+  if (s.r.empty()) throw std::runtime_error("no cells");
+  s.axisHeight = s.h.front();
+  for (size_t i = 0; i + 1 < s.r.size(); ++i)
+    if (bottom[i] >= 0.5 && bottom[i + 1] < 0.5)
+      s.frontRadius = s.r[i] + (bottom[i] - 0.5) / (bottom[i] - bottom[i + 1]) * (s.r[i + 1] - s.r[i]);
+  // columns' widths from their centres, the first from the axis
+  double face = 0.0;
+  for (size_t i = 0; i < s.r.size(); ++i) {
+    const double outer = 2.0 * s.r[i] - face;
+    s.volume += M_PI * (outer * outer - face * face) * s.h[i];
+    face = outer;
+  }
+  return s;
+}
+
 void describe(const NessSunLaw& law, double phi, double gammaDot, const char* where) {
   const NessSunState s = law.state(phi, gammaDot);
   std::printf("%s: gammaDot %.4g 1/s, gammaDotHat %.3g, St %.3g, regime %s, fluid share %.2f\n",
@@ -264,6 +325,21 @@ int main(int argc, char** argv) {
   mi->add_option("--foam-phi", foamPhi, "OpenFOAM solid fraction (foamDictionary -value of the phi field)");
   mi->add_option("--tol-phi", tolPhi, "fail above this relative L2 solid fraction error");
 
+  double R0 = 0.0, H0 = 0.0, gravity = 9.81, tolShape = -1.0;
+  std::string foamC, foamAlpha, shapeCsv, regime = "spread";
+  CLI::App* sl = app.add_subcommand("slump", "a cylinder released on a plate (axis along y): its shape at rest, spread and slump regimes");
+  material(sl);
+  sl->add_option("--R0", R0, "radius of the cylinder [m]")->required()->check(CLI::PositiveNumber);
+  sl->add_option("--H0", H0, "height of the cylinder [m]")->required()->check(CLI::PositiveNumber);
+  sl->add_option("--g", gravity, "gravity [m/s^2]")->check(CLI::PositiveNumber)->capture_default_str();
+  sl->add_option("--foam-c", foamC, "OpenFOAM cell centres (foamDictionary -value of C)");
+  sl->add_option("--foam-alpha", foamAlpha, "OpenFOAM's phase fraction of the suspension (foamDictionary -value)");
+  sl->add_option("--csv", shapeCsv, "write r, OpenFOAM's height h(r) and the spread regime's");
+  sl->add_option("--regime", regime, "the formula --tol applies to: spread (front radius) or slump (s/H0, von Mises)")
+      ->check(CLI::IsMember({"spread", "slump"}))
+      ->capture_default_str();
+  sl->add_option("--tol", tolShape, "fail above this relative error of the --regime quantity");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -320,6 +396,34 @@ int main(int argc, char** argv) {
                   p.solidFraction(0.0), law.coefficients().phiC, p.velocity(h));
       describe(law, p.solidFraction(0.0), p.shearRateAt(h), "at the wall");
       return compareMigration(cmp, foamPhi, tolPhi, p);
+    }
+    if (sl->parsed()) {
+      const double tauY = law.yieldStress(phi);
+      if (!(tauY > 0)) throw std::runtime_error("no yield stress at this phi (phi <= phiC): nothing comes to rest");
+      const SlumpPrediction p(tauY, rho, gravity, R0, H0);
+      const double R = p.spreadRadius(), sMises = p.slump(std::sqrt(3.0)), sTresca = p.slump(2.0);
+      std::printf("slump: phi %.4g, yield stress %.6g Pa, rho %.6g kg/m3, volume %.6g m3, t = tau_y/(rho g H0) %.4g\n",
+                  phi, tauY, rho, p.volume(), p.dimensionlessYieldStress());
+      std::printf("  spread regime: radius %.6g m, height at the axis %.6g m (h/R %.3f)\n", R,
+                  p.spreadHeight(0.0), p.spreadHeight(0.0) / R);
+      std::printf("  slump regime: s/H0 %.6g (von Mises, sqrt(3) tau_y), %.6g (Tresca, Pashias' 2 tau_y)\n",
+                  sMises, sTresca);
+      if (foamC.empty() || foamAlpha.empty()) return 0;
+      const Shape s = measureShape(readText(foamC), readText(foamAlpha));
+      const double sFoam = 1.0 - s.axisHeight / H0;
+      const double errR = std::fabs(s.frontRadius - R) / R;
+      const double errS = sMises > 0 ? std::fabs(sFoam - sMises) / sMises : std::fabs(sFoam - sMises);
+      std::printf("OpenFOAM: front radius %.6g m, height at the axis %.6g m, s/H0 %.6g, volume %.6g m3 (%+.2e of the cylinder's)\n",
+                  s.frontRadius, s.axisHeight, sFoam, s.volume, s.volume / p.volume() - 1.0);
+      std::printf("spread radius: OpenFOAM %.6g m, formula %.6g m, relative error %.3e\n", s.frontRadius, R, errR);
+      std::printf("slump: OpenFOAM s/H0 %.6g, formula (von Mises) %.6g, relative error %.3e\n", sFoam, sMises, errS);
+      Csv csv("r,h_openfoam,h_spread");
+      for (size_t i = 0; i < s.r.size(); ++i) csv.row({s.r[i], s.h[i], p.spreadHeight(s.r[i])});
+      csv.write(shapeCsv);
+      return withinTolerance(regime == "spread" ? "spread radius" : "slump", regime == "spread" ? errR : errS,
+                             tolShape)
+                 ? 0
+                 : 1;
     }
     if (co->parsed()) {
       const double gd = Uw / H;
