@@ -19,7 +19,9 @@
 //       the spread and slump regimes, and OpenFOAM's front radius and height)
 //
 // C is constant/transportProperties as `foamDictionary -expand` prints it
-// (so #include'd coefficient files count); its NessSunCoeffs are used.
+// (so #include'd coefficient files count); its NessSunCoeffs are used, with
+// rho from there or, as the model takes it, from the enclosing dictionary
+// (--phase NAME for a VOF phase; else the file's top level).
 // The OpenFOAM inputs are the values foamDictionary prints for the cell
 // centres (C), U, and the wall shear stress (kinematic, from the
 // wallShearStress function object). Prints the relative L2 error of the
@@ -196,7 +198,8 @@ int compareMigration(const Comparison& c, const std::string& foamPhi, double tol
 // midway between centres, the first at y = 0), the front radius where the
 // bottom cells' alpha falls through 1/2 (the outermost crossing, linear
 // between centres), the height at the axis (the innermost column) and the
-// volume 2 pi sum r h dr of the whole cylinder.
+// volume 2 pi sum r h dr of the whole cylinder (the columns bounded so
+// that each cell centre is the centroid of its wedge ring).
 struct Shape {
   std::vector<double> r, h;
   double frontRadius = 0.0, axisHeight = 0.0, volume = 0.0;
@@ -237,10 +240,13 @@ Shape measureShape(const std::string& cText, const std::string& alphaText) {
   for (size_t i = 0; i + 1 < s.r.size(); ++i)
     if (bottom[i] >= 0.5 && bottom[i + 1] < 0.5)
       s.frontRadius = s.r[i] + (bottom[i] - 0.5) / (bottom[i] - bottom[i + 1]) * (s.r[i + 1] - s.r[i]);
-  // columns' widths from their centres, the first from the axis
+  // columns' outer faces from their centroids, the first from the axis: a
+  // wedge ring from a to b has its centroid at c = (2/3)(b^3 - a^3)/(b^2 - a^2),
+  // so b solves (2/3) b^2 + ((2/3) a - c) b + (2/3) a^2 - c a = 0
   double face = 0.0;
   for (size_t i = 0; i < s.r.size(); ++i) {
-    const double outer = 2.0 * s.r[i] - face;
+    const double a = face, c = s.r[i], q = 2.0 / 3.0, bq = q * a - c, cq = q * a * a - c * a;
+    const double outer = (-bq + std::sqrt(bq * bq - 4.0 * q * cq)) / (2.0 * q);
     s.volume += M_PI * (outer * outer - face * face) * s.h[i];
     face = outer;
   }
@@ -258,7 +264,7 @@ void describe(const NessSunLaw& law, double phi, double gammaDot, const char* wh
 int main(int argc, char** argv) {
   CLI::App app{"Semi-analytic profiles of the Ness-Sun law for the tutorials' flows"};
   app.require_subcommand(1);
-  std::string coeffsFile;
+  std::string coeffsFile, phase;
   double phi = 0.0;
   Comparison cmp;
 
@@ -268,6 +274,7 @@ int main(int argc, char** argv) {
         ->required()
         ->check(CLI::ExistingFile);
     s->add_option("--phi", phi, "uniform solid fraction [-]")->required()->check(CLI::Range(0.0, 1.0));
+    s->add_option("--phase", phase, "the VOF phase whose NessSunCoeffs these are: its rho is the law's where NessSunCoeffs has none");
   };
   // and OpenFOAM's fields to compare with, for the profile subcommands
   auto common = [&](CLI::App* s) {
@@ -325,7 +332,7 @@ int main(int argc, char** argv) {
   mi->add_option("--foam-phi", foamPhi, "OpenFOAM solid fraction (foamDictionary -value of the phi field)");
   mi->add_option("--tol-phi", tolPhi, "fail above this relative L2 solid fraction error");
 
-  double R0 = 0.0, H0 = 0.0, gravity = 9.81, tolShape = -1.0;
+  double R0 = 0.0, H0 = 0.0, gravity = 9.81, tolShape = -1.0, tolVolume = -1.0;
   std::string foamC, foamAlpha, shapeCsv, regime = "spread";
   CLI::App* sl = app.add_subcommand("slump", "a cylinder released on a plate (axis along y): its shape at rest, spread and slump regimes");
   material(sl);
@@ -339,11 +346,25 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"spread", "slump"}))
       ->capture_default_str();
   sl->add_option("--tol", tolShape, "fail above this relative error of the --regime quantity");
+  sl->add_option("--tol-volume", tolVolume, "fail when OpenFOAM's volume of the phase is further than this (relative) from the cylinder's");
 
   CLI11_PARSE(app, argc, argv);
 
   try {
-    const auto entries = foamEntries(readText(coeffsFile), "NessSunCoeffs");
+    const std::string transport = readText(coeffsFile);
+    auto entries = foamEntries(transport, "NessSunCoeffs");
+    // as the model reads it: NessSunCoeffs' rho, else the enclosing
+    // dictionary's (the VOF phase's, or the file's top level); both must agree
+    const auto outer = foamEntries(transport, phase);
+    const auto outerRho = outer.find("rho");
+    if (outerRho != outer.end()) {
+      const auto own = entries.find("rho");
+      if (own == entries.end())
+        entries["rho"] = outerRho->second;
+      else if (std::stod(own->second) != std::stod(outerRho->second))
+        throw std::runtime_error("rho " + own->second + " of NessSunCoeffs differs from rho " +
+                                 outerRho->second + (phase.empty() ? std::string(" of the file") : " of " + phase));
+    }
     const NessSunLaw law(coefficientsFromEntries(entries), materialFromEntries(entries));
     const double rho = law.material().rho;
 
@@ -420,10 +441,10 @@ int main(int argc, char** argv) {
       Csv csv("r,h_openfoam,h_spread");
       for (size_t i = 0; i < s.r.size(); ++i) csv.row({s.r[i], s.h[i], p.spreadHeight(s.r[i])});
       csv.write(shapeCsv);
-      return withinTolerance(regime == "spread" ? "spread radius" : "slump", regime == "spread" ? errR : errS,
-                             tolShape)
-                 ? 0
-                 : 1;
+      const bool shapeOk = withinTolerance(regime == "spread" ? "spread radius" : "slump",
+                                           regime == "spread" ? errR : errS, tolShape);
+      const bool volumeOk = withinTolerance("volume", std::fabs(s.volume / p.volume() - 1.0), tolVolume);
+      return shapeOk && volumeOk ? 0 : 1;
     }
     if (co->parsed()) {
       const double gd = Uw / H;

@@ -86,6 +86,13 @@ bad_input(uniformPhiAndPhiField "Both phi .*and phiField .*are given in" NessSun
           "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, phi 0.6, phiField alpha.particles,")
 bad_input(uniformPhiOutOfRange "Entry 'phi' = 1.2 .*out of range" NessSun
           "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, phi 1.2,")
+# In a VOF phase the phase's rho is the law's: NessSunCoeffs may leave it out
+# (the reference takes the phase's), and two different values are refused
+add_test(NAME openfoam.NessSun.rhoOfThePhase
+         COMMAND ${check} --outer "rho 1200" --entries "d 1e-4, kn 100, nuFluid 1e-4, nuMax 1e30," NessSun)
+add_test(NAME openfoam.badInput.rhoDiffersFromThePhase
+         COMMAND ${check} --outer "rho 1200" --expect-fail "rho 1000 in .*NessSunCoeffs.* differs from rho 1200"
+                 NessSun "d 1e-4, rho 1000, kn 100, nuFluid 1e-4,")
 bad_input(badAboveMaxPackingMode "aboveMaxPacking clip in .*EilersCoeffs" Eilers
           "nuFluid 1e-6, aboveMaxPacking clip,")
 

@@ -45,13 +45,42 @@ namespace
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+Foam::scalar Foam::viscosityModels::NessSun::readDensity() const
+{
+    // In a phase of a VOF solver (interFoam: phases (suspension air);
+    // suspension { transportModel NessSun; NessSunCoeffs {...} rho 1000; })
+    // the phase's own rho is the suspension's density, and the law converts
+    // its stress to nu with the same one: NessSunCoeffs may leave rho out
+    // there, and where both are given they must agree.
+    const dictionary& outer = viscosityProperties_;
+    const entry* phaseRho = outer.findEntry("rho", keyType::LITERAL);
+    if (!phaseRho || phaseRho->isDict())
+    {
+        return readCoeff("rho", dimDensity, 0, VGREAT, true, false);
+    }
+    const scalar outerRho = dimensionedScalar("rho", dimDensity, outer).value();
+    const scalar rho = readCoeff("rho", dimDensity, 0, VGREAT, true, false, outerRho);
+    if (mag(rho - outerRho) > 1e-12*outerRho)
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "rho " << rho << " in " << coeffs_.name() << " differs from rho "
+            << outerRho << " of " << outer.name() << " (line "
+            << phaseRho->startLineNumber() << ")" << nl
+            << "    The law's density is the suspension's: give it once (the"
+            << " phase's rho), or the same value in both" << nl
+            << exit(FatalIOError);
+    }
+    return rho;
+}
+
+
 void Foam::viscosityModels::NessSun::readModelCoeffs()
 {
     suspension::NessSunCoefficients c;
     suspension::SuspensionMaterial m;
 
     m.d = readCoeff("d", dimLength, 0, VGREAT, true, false);
-    m.rho = readCoeff("rho", dimDensity, 0, VGREAT, true, false);
+    m.rho = readDensity();
     m.kn = readCoeff("kn", dimMass/sqr(dimTime), 0, VGREAT, true, false);
     m.etaF = m.rho*nuFluid_;
 

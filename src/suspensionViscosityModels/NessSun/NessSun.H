@@ -46,10 +46,29 @@ Usage
     }
     \endverbatim
 
+    In a phase of interFoam (VOF), constant/transportProperties:
+    \verbatim
+    phases (suspension air);
+    suspension
+    {
+        transportModel  NessSun;
+        NessSunCoeffs   { d 1e-4; kn 0.2; nuFluid 1e-3; phi 0.59; nuMax 10; }
+        rho             1000;   // the suspension's density, also the law's
+    }
+    air { transportModel Newtonian; nu 1.48e-05; rho 1; }
+    sigma 0;
+    \endverbatim
+    The law is the suspension phase's own: its nu is evaluated from the
+    mixture's strain rate in every cell (interFoam mixes mu = alpha rho1 nu1
+    + (1 - alpha) rho2 nu2), and its solid fraction phi (or phiField) is the
+    particles' fraction of the suspension, not of the cell (alpha.suspension
+    is the VOF fraction). rho may be left out of NessSunCoeffs there; the
+    phase's rho is used. See tutorials/slumpFlow.
+
     \table
         Property     | Description                              | Required | Default
         d            | particle diameter [m]                    | yes      |
-        rho          | density of particles and fluid [kg/m3]   | yes      |
+        rho          | density of particles and fluid [kg/m3]; in a VOF phase the phase's rho | yes (no in a phase with rho) |
         kn           | normal contact stiffness [kg/s2]         | yes      |
         nuFluid      | fluid kinematic viscosity [m2/s]         | yes      |
         phiC         | critical solid fraction, in (0, 1)       | no       | 0.585
@@ -164,6 +183,10 @@ class NessSun
 
         //- Read d, rho, kn and the law's coefficients
         virtual void readModelCoeffs();
+
+        //- rho of NessSunCoeffs, or of the enclosing (VOF phase) dictionary;
+        //  both given and different is a FatalIOError
+        scalar readDensity() const;
 
         //- Compute nu (and the extra fields)
         virtual void calcNu();

@@ -132,7 +132,8 @@ std::function<scalar(scalar, scalar)> expectedNu
         suspension::NessSunCoefficients k;
         suspension::SuspensionMaterial m;
         m.d = get(c, "d", 1);
-        m.rho = get(c, "rho", 1);
+        // NessSunCoeffs rho, else the enclosing (VOF phase) dictionary's
+        m.rho = get(c, "rho", get(transport, "rho", 1));
         m.kn = get(c, "kn", 1);
         m.etaF = m.rho*nuF;
         if (!(m.d > 0 && m.rho > 0 && m.kn > 0 && nuF > 0))
