@@ -11,6 +11,11 @@ add_test(NAME tutorials.channel.parallel COMMAND ${run} channel inertial -cells 
 add_test(NAME tutorials.pipe.phi50 COMMAND ${run} pipe phi50 -G 1 -cells 40 -iterations 5000 -tol-u 5e-4 -tol-q 5e-4)
 add_test(NAME tutorials.pipe.phi60 COMMAND ${run} pipe phi60 -G 80 -cells 40 -iterations 20000 -tol-u 1e-2 -tol-q 6e-3)
 add_test(NAME tutorials.pipe.parallel COMMAND ${run} pipe phi60 -G 80 -cells 40 -iterations 20000 -parallel -tol-u 1e-2 -tol-q 6e-3)
+# slump flow (interFoam, the suspension one VOF phase, axisymmetric): the
+# spread variant on the coarse mesh (6 cells across the layer) for 60 s, its
+# front radius against Roussel & Coussot's (-4.8% there, see
+# tutorials/slumpFlow's mesh table), and the suspension's volume kept
+add_test(NAME tutorials.slumpFlow.spread COMMAND ${run} slumpFlow spread -refine 0.5 -tol 6e-2 -tol-volume 1e-4)
 # planar Couette: the profile is exact on any mesh; the wall shear stress is
 # sigma_xy(phi, U/H) of the law, computed by OpenFOAM's wallShearStress
 add_test(NAME tutorials.planarCouette COMMAND ${run} planarCouette -cells 10 -tol-u 1e-10 -tol-tau 1e-5)
