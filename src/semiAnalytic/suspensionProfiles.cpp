@@ -37,8 +37,8 @@
 #include <string>
 #include <vector>
 
-#include "FoamText.hpp"
-#include "NessSunCoefficientsIO.hpp"
+#include "coefficientFiles/FoamText.hpp"
+#include "coefficientFiles/NessSunCoefficientsIO.hpp"
 #include "Profiles.hpp"
 
 using namespace suspension;

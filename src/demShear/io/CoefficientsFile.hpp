@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "FoamText.hpp"
-#include "NessSunCoefficientsIO.hpp"
+#include "coefficientFiles/FoamText.hpp"
+#include "coefficientFiles/NessSunCoefficientsIO.hpp"
 #include "NessSunSchema.hpp"
 #include "Files.hpp"
 

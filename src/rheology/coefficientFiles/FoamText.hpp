@@ -4,8 +4,8 @@
 // (1 2 3)", "nonuniform List<vector> 2((1 2 3)(4 5 6))", scalar lists
 // likewise) and the flat "key value;" entries of an expanded coefficients
 // dictionary (`foamDictionary -entry NessSunCoeffs -expand`).
-#ifndef SUSPENSION_RHEOLOGY_FOAM_TEXT_HPP
-#define SUSPENSION_RHEOLOGY_FOAM_TEXT_HPP
+#ifndef SUSPENSION_RHEOLOGY_COEFFICIENT_FILES_FOAM_TEXT_HPP
+#define SUSPENSION_RHEOLOGY_COEFFICIENT_FILES_FOAM_TEXT_HPP
 
 #include <array>
 #include <cctype>

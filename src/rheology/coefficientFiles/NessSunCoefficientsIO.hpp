@@ -2,8 +2,8 @@
 // dictionary (the tutorials' semi-analytic tool reads an expanded
 // NessSunCoeffs), by the keys and ranges of NessSunSchema.hpp: the same names
 // as the NessSunCoeffs keywords of the OpenFOAM model.
-#ifndef SUSPENSION_RHEOLOGY_NESS_SUN_COEFFICIENTS_IO_HPP
-#define SUSPENSION_RHEOLOGY_NESS_SUN_COEFFICIENTS_IO_HPP
+#ifndef SUSPENSION_RHEOLOGY_COEFFICIENT_FILES_NESS_SUN_COEFFICIENTS_IO_HPP
+#define SUSPENSION_RHEOLOGY_COEFFICIENT_FILES_NESS_SUN_COEFFICIENTS_IO_HPP
 
 #include <map>
 #include <stdexcept>
