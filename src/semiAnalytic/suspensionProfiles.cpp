@@ -34,6 +34,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,15 @@ struct Comparison {
   int radialComponent = -1;  // for Taylor-Couette: positions are (x, y)
   bool axial = false;        // for the pipe: r = hypot(y, z), velocity ux
 };
+
+// A file's text, read once however many comparisons use it (the pipe's U
+// serves the profile and the flow rate)
+const std::string& fileText(const std::string& path) {
+  static std::map<std::string, std::string> cache;
+  auto it = cache.find(path);
+  if (it == cache.end()) it = cache.emplace(path, readText(path)).first;
+  return it->second;
+}
 
 // The indices of pos in increasing order (OpenFOAM's cells need not be)
 std::vector<size_t> increasingOrder(const std::vector<double>& pos) {
@@ -108,7 +118,7 @@ bool withinTolerance(const char* what, double error, double tol) {
 int compare(const Comparison& c, const std::function<double(double)>& exact, double tauExact,
             double rho, const char* posName, int velComponent) {
   if (c.foamY.empty() || c.foamU.empty()) return 0;
-  const std::string cText = readText(c.foamY), uText = readText(c.foamU);
+  const std::string cText = fileText(c.foamY), uText = fileText(c.foamU);
   std::vector<double> pos, u;
   if (c.radialComponent >= 0) {
     // cylindrical: r from (x, y), azimuthal velocity (-y ux + x uy)/r
@@ -146,7 +156,7 @@ int compare(const Comparison& c, const std::function<double(double)>& exact, dou
 
   double errTau = 0.0;
   if (!c.foamTau.empty()) {
-    const std::vector<double> t = foamNumbers(readText(c.foamTau));
+    const std::vector<double> t = foamNumbers(fileText(c.foamTau));
     // mean magnitude over the wall faces (kinematic, times rho)
     double sum = 0.0;
     size_t n = 0;
@@ -167,9 +177,9 @@ int compare(const Comparison& c, const std::function<double(double)>& exact, dou
 int compareMigration(const Comparison& c, const std::string& foamPhi, double tolPhi,
                      const ChannelMigrationProfile& p) {
   if (c.foamY.empty() || c.foamU.empty() || foamPhi.empty()) return 0;
-  const auto y = foamComponent(readText(c.foamY), 1);
-  const auto u = foamComponent(readText(c.foamU), 0);
-  const auto phi = foamNumbers(readText(foamPhi));
+  const auto y = foamComponent(fileText(c.foamY), 1);
+  const auto u = foamComponent(fileText(c.foamU), 0);
+  const auto phi = foamNumbers(fileText(foamPhi));
   if (y.size() != u.size() || y.size() != phi.size()) {
     std::cerr << "suspensionProfiles: " << y.size() << " positions, " << u.size() << " velocities and "
               << phi.size() << " solid fractions\n";
@@ -351,7 +361,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    const std::string transport = readText(coeffsFile);
+    const std::string transport = fileText(coeffsFile);
     auto entries = foamEntries(transport, "NessSunCoeffs");
     // as the model reads it: NessSunCoeffs' rho, else the enclosing
     // dictionary's (the VOF phase's, or the file's top level); both must agree
@@ -386,8 +396,8 @@ int main(int argc, char** argv) {
       cmp.axial = true;
       int status = compare(cmp, [&](double r) { return p.velocity(r); }, p.wallShearStress(), rho, "r", 0);
       if (!foamV.empty() && !cmp.foamU.empty()) {
-        const auto v = foamNumbers(readText(foamV));
-        const auto u = foamComponent(readText(cmp.foamU), 0);
+        const auto v = foamNumbers(fileText(foamV));
+        const auto u = foamComponent(fileText(cmp.foamU), 0);
         if (v.size() != u.size()) throw std::runtime_error("--foam-v and --foam-u differ in length");
         double vu = 0.0, vt = 0.0;
         for (size_t i = 0; i < v.size(); ++i) vu += v[i] * u[i], vt += v[i];
@@ -430,7 +440,7 @@ int main(int argc, char** argv) {
       std::printf("  slump regime: s/H0 %.6g (von Mises, sqrt(3) tau_y), %.6g (Tresca, Pashias' 2 tau_y)\n",
                   sMises, sTresca);
       if (foamC.empty() || foamAlpha.empty()) return 0;
-      const Shape s = measureShape(readText(foamC), readText(foamAlpha));
+      const Shape s = measureShape(fileText(foamC), fileText(foamAlpha));
       const double sFoam = 1.0 - s.axisHeight / H0;
       const double errR = std::fabs(s.frontRadius - R) / R;
       const double errS = sMises > 0 ? std::fabs(sFoam - sMises) / sMises : std::fabs(sFoam - sMises);
@@ -454,7 +464,7 @@ int main(int argc, char** argv) {
       describe(law, phi, gd, "everywhere");
       if (!cmp.foamNu.empty()) {
         // uniform stress: tau = rho nu gammaDot in every cell
-        const std::vector<double> nu = foamNumbers(readText(cmp.foamNu));
+        const std::vector<double> nu = foamNumbers(fileText(cmp.foamNu));
         double worst = 0.0;
         for (double v : nu) worst = std::max(worst, std::fabs(rho * v * gd - tau) / tau);
         std::printf("shear stress rho nu U/H: worst relative error %.3e over %zu cells\n", worst, nu.size());
