@@ -13,7 +13,7 @@ add_test(NAME tutorials.pipe.phi60 COMMAND ${run} pipe phi60 -G 80 -cells 40 -it
 add_test(NAME tutorials.pipe.parallel COMMAND ${run} pipe phi60 -G 80 -cells 40 -iterations 20000 -parallel -tol-u 1e-2 -tol-q 6e-3)
 # slump flow (interFoam, the suspension one VOF phase, axisymmetric): the
 # spread variant on the coarse mesh (6 cells across the layer) for 60 s, its
-# front radius against Roussel & Coussot's (-4.8% there, see
+# front radius against Roussel & Coussot's (-4.7% there, see
 # tutorials/slumpFlow's mesh table), and the suspension's volume kept
 add_test(NAME tutorials.slumpFlow.spread COMMAND ${run} slumpFlow spread -refine 0.5 -tol 6e-2 -tol-volume 1e-4)
 # planar Couette: the profile is exact on any mesh; the wall shear stress is
