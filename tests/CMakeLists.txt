@@ -6,7 +6,8 @@ add_executable(rheologyTests
   rheology/StressRatioTest.cpp
   rheology/ClassicLawsTest.cpp
   rheology/FlowCurveTest.cpp
-  rheology/NessSunSchemaTest.cpp)
+  rheology/NessSunSchemaTest.cpp
+  rheology/coefficientFiles/NessSunCoefficientsIOTest.cpp)
 target_link_libraries(rheologyTests PRIVATE rheology GTest::gtest_main)
 target_compile_definitions(rheologyTests PRIVATE SVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(rheologyTests DISCOVERY_TIMEOUT 60)

@@ -361,21 +361,13 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    const std::string transport = fileText(coeffsFile);
-    auto entries = foamEntries(transport, "NessSunCoeffs");
-    // as the model reads it: NessSunCoeffs' rho, else the enclosing
-    // dictionary's (the VOF phase's, or the file's top level); both must agree
-    const auto outer = foamEntries(transport, phase);
-    const auto outerRho = outer.find("rho");
-    if (outerRho != outer.end()) {
-      const auto own = entries.find("rho");
-      if (own == entries.end())
-        entries["rho"] = outerRho->second;
-      else if (std::stod(own->second) != std::stod(outerRho->second))
-        throw std::runtime_error("rho " + own->second + " of NessSunCoeffs differs from rho " +
-                                 outerRho->second + (phase.empty() ? std::string(" of the file") : " of " + phase));
-    }
-    const NessSunLaw law(coefficientsFromEntries(entries), materialFromEntries(entries));
+    const std::string& transport = fileText(coeffsFile);
+    const auto entries = foamEntries(transport, "NessSunCoeffs");
+    // rho as the model reads it: NessSunCoeffs', else the enclosing
+    // dictionary's (the VOF phase's, or the file's top level)
+    const NessSunLaw law(coefficientsFromEntries(entries),
+                         materialFromEntries(entries, foamEntries(transport, phase),
+                                             phase.empty() ? "the file" : phase));
     const double rho = law.material().rho;
 
     if (ch->parsed()) {

@@ -41,8 +41,13 @@ inline NessSunCoefficients coefficientsFromEntries(const std::map<std::string, s
   return c;
 }
 
-/// Material (SI) from the OpenFOAM keywords d, rho, kn and nuFluid
-inline SuspensionMaterial materialFromEntries(const std::map<std::string, std::string>& e) {
+/// Material (SI) from the OpenFOAM keywords d, rho, kn and nuFluid. rho, as
+/// the OpenFOAM model takes it, from these entries or else from the
+/// enclosing dictionary's (outer: a VOF phase's, or the file's top level,
+/// named outerName in messages); where both give it they must agree.
+inline SuspensionMaterial materialFromEntries(const std::map<std::string, std::string>& e,
+                                              const std::map<std::string, std::string>& outer = {},
+                                              const std::string& outerName = "the enclosing dictionary") {
   SuspensionMaterial m;
   auto need = [&](const char* key) {
     auto it = e.find(key);
@@ -50,7 +55,15 @@ inline SuspensionMaterial materialFromEntries(const std::map<std::string, std::s
     return std::stod(it->second);
   };
   m.d = need("d");
-  m.rho = need("rho");
+  const auto own = e.find("rho"), enclosing = outer.find("rho");
+  if (enclosing == outer.end() || own == e.end()) {
+    m.rho = enclosing == outer.end() ? need("rho") : std::stod(enclosing->second);
+  } else {
+    m.rho = std::stod(own->second);
+    if (m.rho != std::stod(enclosing->second))
+      throw std::runtime_error("rho " + own->second + " of NessSunCoeffs differs from rho " +
+                               enclosing->second + " of " + outerName);
+  }
   m.kn = need("kn");
   m.etaF = m.rho * need("nuFluid");
   return m;
