@@ -118,7 +118,7 @@ bool withinTolerance(const char* what, double error, double tol) {
 int compare(const Comparison& c, const std::function<double(double)>& exact, double tauExact,
             double rho, const char* posName, int velComponent) {
   if (c.foamY.empty() || c.foamU.empty()) return 0;
-  const std::string cText = fileText(c.foamY), uText = fileText(c.foamU);
+  const std::string &cText = fileText(c.foamY), &uText = fileText(c.foamU);
   std::vector<double> pos, u;
   if (c.radialComponent >= 0) {
     // cylindrical: r from (x, y), azimuthal velocity (-y ux + x uy)/r
@@ -436,8 +436,9 @@ int main(int argc, char** argv) {
       const double sFoam = 1.0 - s.axisHeight / H0;
       const double errR = std::fabs(s.frontRadius - R) / R;
       const double errS = sMises > 0 ? std::fabs(sFoam - sMises) / sMises : std::fabs(sFoam - sMises);
+      const double volumeChange = s.volume / p.volume() - 1.0;
       std::printf("OpenFOAM: front radius %.6g m, height at the axis %.6g m, s/H0 %.6g, volume %.6g m3 (%+.2e of the cylinder's)\n",
-                  s.frontRadius, s.axisHeight, sFoam, s.volume, s.volume / p.volume() - 1.0);
+                  s.frontRadius, s.axisHeight, sFoam, s.volume, volumeChange);
       std::printf("spread radius: OpenFOAM %.6g m, formula %.6g m, relative error %.3e\n", s.frontRadius, R, errR);
       std::printf("slump: OpenFOAM s/H0 %.6g, formula (von Mises) %.6g, relative error %.3e\n", sFoam, sMises, errS);
       Csv csv("r,h_openfoam,h_spread");
@@ -445,7 +446,7 @@ int main(int argc, char** argv) {
       csv.write(shapeCsv);
       const bool shapeOk = withinTolerance(regime == "spread" ? "spread radius" : "slump",
                                            regime == "spread" ? errR : errS, tolShape);
-      const bool volumeOk = withinTolerance("volume", std::fabs(s.volume / p.volume() - 1.0), tolVolume);
+      const bool volumeOk = withinTolerance("volume", std::fabs(volumeChange), tolVolume);
       return shapeOk && volumeOk ? 0 : 1;
     }
     if (co->parsed()) {
