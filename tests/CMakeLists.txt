@@ -17,7 +17,8 @@ add_executable(migrationTests
   suspensionMigration/MigrationLawTest.cpp
   semiAnalytic/ChannelMigrationProfileTest.cpp
   semiAnalytic/PipeProfileTest.cpp
-  semiAnalytic/SlumpPredictionTest.cpp)
+  semiAnalytic/SlumpPredictionTest.cpp
+  semiAnalytic/TaylorCouetteMigrationProfileTest.cpp)
 target_link_libraries(migrationTests PRIVATE rheology GTest::gtest_main)
 target_include_directories(migrationTests PRIVATE ${PROJECT_SOURCE_DIR}/src/suspensionMigration
                            ${PROJECT_SOURCE_DIR}/src/semiAnalytic)

@@ -12,6 +12,10 @@
 //   Taylor-Couette:  tau(r) = T/(2 pi r^2) per unit length; omega(r) =
 //                    int_r^Ro gd(tau(r'))/r' dr', with the torque T set by
 //                    omega(Ri) = Omega
+// and the steady states of shear-induced migration (the suspension balance
+// model) in the channel and in Taylor-Couette, where phi varies too: the
+// particle-stress balance fixes P along the gradient, migrationState the
+// local (phi, gammaDot).
 //
 // Integration: composite Gauss-Legendre (8 points) on panels that are split
 // at the yield surface (the rate has a kink there), so the integrals are
@@ -19,9 +23,11 @@
 #ifndef SUSPENSION_SEMI_ANALYTIC_PROFILES_HPP
 #define SUSPENSION_SEMI_ANALYTIC_PROFILES_HPP
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "FlowCurve.hpp"
@@ -168,41 +174,112 @@ class TaylorCouetteProfile {
   double tauY_ = 0.0, tauInner_ = 0.0;
 };
 
+/// The steady state of the suspension balance model at a point where the
+/// shear stress is tau and the particle pressure P (both from the momentum
+/// and particle-stress balances of the flow): with sigma = mu(K) P,
+/// mu(K) = tau/P gives K, K = (etaHat gHat + alphaK gHat^2)/PHat gives gHat,
+/// and P(phi, gHat) = P gives phi. Where tau < mu(0) P the material is at
+/// rest (gHat = 0) with PQS(phi) = P. It depends on the law alone: not on
+/// lambda2, lambda3, the mobility or the hindrance.
+struct MigrationState {
+  double phi = 0.0;
+  double gHat = 0.0;  ///< dimensionless shear rate (0 at rest)
+};
+
+inline MigrationState migrationState(const NessSunLaw& law, double tau, double P) {
+  const StressRatioParams& sr = law.coefficients().stressRatio;
+  const double PHat = P / law.stressScale(), mu = tau / P;
+  MigrationState st;
+  if (mu > stressRatio(sr, 0.0).mu) {
+    double klo = 0.0, khi = 1.0;
+    while (stressRatio(sr, khi).mu < mu) {
+      khi *= 4.0;
+      if (khi > 1e30) throw std::runtime_error("migrationState: the stress ratio law cannot reach this shear/pressure ratio");
+    }
+    for (int it = 0; it < 200 && khi - klo > 1e-15 * khi; ++it) {
+      const double m = 0.5 * (klo + khi);
+      (stressRatio(sr, m).mu < mu ? klo : khi) = m;
+    }
+    const double K = 0.5 * (klo + khi), eta = law.etaHat(), aK = sr.alphaK;
+    // aK g^2 + eta g - K P = 0, the positive root without cancellation
+    st.gHat = aK <= 0.0 ? K * PHat / eta : 2.0 * K * PHat / (eta + std::sqrt(eta * eta + 4.0 * aK * K * PHat));
+  }
+  // phi with PHat(phi, gHat) = PHat (P grows with phi at a fixed rate)
+  const NessSunCoefficients& c = law.coefficients();
+  const double eta = law.etaHat(), g = std::max(st.gHat, 1e-300);
+  auto Pof = [&](double phi) { return evaluateNessSun(c, phi, g, eta).PHat; };
+  double lo = 0.0, hi = 0.999999;
+  if (Pof(lo) >= PHat) return st;  // phi 0: the law's P does not vanish at phi -> 0
+  if (Pof(hi) <= PHat) {
+    st.phi = hi;
+    return st;
+  }
+  for (int it = 0; it < 200 && hi - lo > 1e-15; ++it) {
+    const double m = 0.5 * (lo + hi);
+    (Pof(m) < PHat ? lo : hi) = m;
+  }
+  st.phi = 0.5 * (lo + hi);
+  return st;
+}
+
+/// x > 0 with f(x) = target for f increasing, from a bracket [lo, hi] that
+/// the call widens by factors of 4 (within [1e-300, 1e300]): the Illinois
+/// variant of false position on ln x, to a relative 1e-14 in x
+inline double solveIncreasing(const std::function<double(double)>& f, double target, double lo,
+                              double hi, const char* what) {
+  double flo = f(lo) - target, fhi = f(hi) - target;
+  while (flo > 0.0) {
+    if (lo < 1e-300) throw std::runtime_error(std::string(what) + ": no bracket below");
+    hi = lo, fhi = flo, lo /= 4.0, flo = f(lo) - target;
+  }
+  while (fhi < 0.0) {
+    if (hi > 1e300) throw std::runtime_error(std::string(what) + ": no bracket above");
+    lo = hi, flo = fhi, hi *= 4.0, fhi = f(hi) - target;
+  }
+  double a = std::log(lo), b = std::log(hi);
+  int side = 0;
+  for (int it = 0; it < 200 && b - a > 1e-14; ++it) {
+    double m = (fhi - flo) > 0.0 ? b - fhi * (b - a) / (fhi - flo) : 0.5 * (a + b);
+    if (!(m > a && m < b)) m = 0.5 * (a + b);
+    const double fm = f(std::exp(m)) - target;
+    if (fm == 0.0) return std::exp(m);
+    if (fm < 0.0) {
+      a = m, flo = fm;
+      if (side == -1) fhi *= 0.5;
+      side = -1;
+    } else {
+      b = m, fhi = fm;
+      if (side == 1) flo *= 0.5;
+      side = 1;
+    }
+  }
+  return std::exp(0.5 * (a + b));
+}
+
 /// Steady shear-induced migration in the plane channel of ChannelProfile,
 /// by the suspension balance model (src/suspensionMigration): at steady
 /// state the gradient-direction particle stress is uniform across the gap,
-/// so P(phi(s), gammaDot(s)) = P0 everywhere, while the momentum balance
-/// gives sigma_xy = rho G s. With sigma = mu(K) P the two fix the state at
-/// each s: mu(K) = rho G s/P0 gives K, K = (etaHat gHat + alphaK gHat^2)/PHat0
-/// gives gHat, and P(phi, gHat) = P0 gives phi. Where rho G s < mu(0) P0 the
-/// material is a plug at rest relative to itself, with PQS(phi) = P0. P0 is
-/// set by the mean solid fraction. Independent of lambda2, lambda3, the
-/// mobility and the hindrance, and of any mesh or transport scheme.
+/// so P = P0 everywhere, while the momentum balance gives sigma_xy = rho G s
+/// at distance s from the centreline: migrationState(rho G s, P0) at each s,
+/// a plug where rho G s < mu(0) P0. P0 is set by the mean solid fraction.
+/// Independent of lambda2, lambda3, the mobility and the hindrance, and of
+/// any mesh or transport scheme.
 class ChannelMigrationProfile {
  public:
   ChannelMigrationProfile(const NessSunLaw& law, double phiMean, double G, double h)
       : law_(law), G_(G), h_(h) {
     if (!(phiMean > 0.0 && phiMean < 1.0)) throw std::invalid_argument("ChannelMigrationProfile: phi in (0, 1)");
-    // the mean phi grows with P0: bisect in ln P0 between bracketing values
-    double lo = 1e-12, hi = 1e-12;
-    while (meanPhi(hi) < phiMean) {
-      hi *= 4.0;
-      if (hi > 1e12) throw std::runtime_error("ChannelMigrationProfile: no particle pressure gives this mean phi");
-    }
-    for (int it = 0; it < 200 && hi / lo > 1 + 1e-14; ++it) {
-      const double m = std::sqrt(lo * hi);
-      (meanPhi(m) < phiMean ? lo : hi) = m;
-    }
-    PHat0_ = std::sqrt(lo * hi);
+    P0_ = solveIncreasing([this](double P) { return meanPhi(P); }, phiMean, 1e-3 * law.stressScale(),
+                          1e-3 * law.stressScale(), "ChannelMigrationProfile: the mean phi");
   }
 
-  double pressure() const { return PHat0_ * law_.stressScale(); }  ///< P0 [Pa]
+  double pressure() const { return P0_; }  ///< P0 [Pa]
   /// half-width of the plug [m]: rho G s < mu(0) P0
-  double plugHalfWidth() const { return std::min(h_, mu0() * pressure() / (law_.material().rho * G_)); }
+  double plugHalfWidth() const { return plugHalfWidth(P0_); }
   /// gammaDot [1/s] at distance s from the centreline
-  double shearRateAt(double s) const { return gHat(s, PHat0_) / law_.timeScale(); }
+  double shearRateAt(double s) const { return state(s, P0_).gHat / law_.timeScale(); }
   /// phi at y in [0, 2h]
-  double solidFraction(double y) const { return phiAt(std::fabs(y - h_), PHat0_); }
+  double solidFraction(double y) const { return state(std::fabs(y - h_), P0_).phi; }
   /// U at y in [0, 2h] (no slip at the walls)
   double velocity(double y) const {
     const double s0 = std::max(std::fabs(y - h_), plugHalfWidth());
@@ -210,54 +287,93 @@ class ChannelMigrationProfile {
   }
 
  private:
-  double mu0() const { return stressRatio(law_.coefficients().stressRatio, 0.0).mu; }
-
-  /// gHat at s for a pressure PHat0 (0 in the plug)
-  double gHat(double s, double PHat0) const {
-    const double mu = law_.material().rho * G_ * s / (PHat0 * law_.stressScale());
-    const StressRatioParams& sr = law_.coefficients().stressRatio;
-    if (mu <= mu0()) return 0.0;
-    double klo = 0.0, khi = 1.0;
-    while (stressRatio(sr, khi).mu < mu) {
-      khi *= 4.0;
-      if (khi > 1e30) throw std::runtime_error("ChannelMigrationProfile: the stress ratio law cannot reach this shear/pressure ratio");
-    }
-    for (int it = 0; it < 200 && khi - klo > 1e-15 * khi; ++it) {
-      const double m = 0.5 * (klo + khi);
-      (stressRatio(sr, m).mu < mu ? klo : khi) = m;
-    }
-    const double K = 0.5 * (klo + khi), eta = law_.etaHat(), aK = sr.alphaK;
-    if (aK <= 0.0) return K * PHat0 / eta;
-    // aK g^2 + eta g - K P = 0, the positive root without cancellation
-    const double disc = std::sqrt(eta * eta + 4.0 * aK * K * PHat0);
-    return 2.0 * K * PHat0 / (eta + disc);
+  MigrationState state(double s, double P0) const {
+    return migrationState(law_, law_.material().rho * G_ * s, P0);
   }
-
-  /// phi with PHat(phi, gHat(s)) = PHat0 (P grows with phi at fixed rate)
-  double phiAt(double s, double PHat0) const {
-    const double g = gHat(s, PHat0);
-    const NessSunCoefficients& c = law_.coefficients();
-    const double eta = law_.etaHat();
-    auto P = [&](double phi) { return evaluateNessSun(c, phi, std::max(g, 1e-300), eta).PHat; };
-    double lo = 0.0, hi = 0.999999;
-    if (P(lo) >= PHat0) return 0.0;  // the law's P does not vanish at phi -> 0
-    if (P(hi) <= PHat0) return hi;
-    for (int it = 0; it < 200 && hi - lo > 1e-15; ++it) {
-      const double m = 0.5 * (lo + hi);
-      (P(m) < PHat0 ? lo : hi) = m;
-    }
-    return 0.5 * (lo + hi);
+  double plugHalfWidth(double P0) const {
+    const double mu0 = stressRatio(law_.coefficients().stressRatio, 0.0).mu;
+    return std::min(h_, mu0 * P0 / (law_.material().rho * G_));
   }
-
-  double meanPhi(double PHat0) const {
-    const double sy = std::min(h_, mu0() * PHat0 * law_.stressScale() / (law_.material().rho * G_));
-    const double plug = sy > 0.0 ? phiAt(0.0, PHat0) * sy : 0.0;
-    return (plug + integrate([&](double s) { return phiAt(s, PHat0); }, sy, h_, 32)) / h_;
+  double meanPhi(double P0) const {
+    const double sy = plugHalfWidth(P0);
+    const double plug = sy > 0.0 ? state(0.0, P0).phi * sy : 0.0;
+    return (plug + integrate([&](double s) { return state(s, P0).phi; }, sy, h_, 32)) / h_;
   }
 
   const NessSunLaw& law_;
   double G_, h_;
-  double PHat0_ = 0.0;
+  double P0_ = 0.0;
+};
+
+/// Steady shear-induced migration in the wide-gap Taylor-Couette cell of
+/// TaylorCouetteProfile (inner cylinder Ri at Omega, outer Ro at rest), by
+/// the suspension balance model. The particle stress Sigma_p = -(3P/(1 +
+/// lambda2 + lambda3)) Q with Q = diag(lambda2, 1, lambda3) in (r, theta,
+/// z) has a radial balance d Sigma_rr/dr + (Sigma_rr - Sigma_thetatheta)/r
+/// = 0 at steady state, i.e. lambda2 dP/dr = (1 - lambda2) P/r, so
+/// P(r) = Pi (r/Ri)^beta with beta = (1 - lambda2)/lambda2: it depends on
+/// lambda2 (not on lambda3, the mobility or the hindrance). The torque
+/// balance gives tau(r) = taui (Ri/r)^2. At each r the state is
+/// migrationState(tau(r), P(r)), at rest beyond the band edge where tau/P
+/// falls to mu(0). Pi follows from the mean phi (over the annulus' area) and
+/// taui from omega(Ri) = int_Ri^Ro gammaDot/r dr = Omega.
+class TaylorCouetteMigrationProfile {
+ public:
+  TaylorCouetteMigrationProfile(const NessSunLaw& law, double phiMean, double Ri, double Ro,
+                                double Omega, double lambda2)
+      : law_(law), phiMean_(phiMean), Ri_(Ri), Ro_(Ro), beta_((1.0 - lambda2) / lambda2) {
+    if (!(phiMean > 0.0 && phiMean < 1.0)) throw std::invalid_argument("TaylorCouetteMigrationProfile: phi in (0, 1)");
+    if (!(Ro > Ri && Ri > 0.0)) throw std::invalid_argument("TaylorCouetteMigrationProfile: 0 < Ri < Ro");
+    if (!(lambda2 > 0.0 && lambda2 <= 1.0)) throw std::invalid_argument("TaylorCouetteMigrationProfile: lambda2 in (0, 1]");
+    const double s = law.stressScale();
+    tauI_ = solveIncreasing([this](double t) { return omegaInner(t); }, Omega, 1e-6 * s, 1e-6 * s,
+                            "TaylorCouetteMigrationProfile: the inner rotation");
+    Pi_ = innerPressure(tauI_);
+  }
+
+  double innerPressure() const { return Pi_; }                   ///< P(Ri) [Pa]
+  double pressure(double r) const { return Pi_ * std::pow(r / Ri_, beta_); }  ///< P(r) [Pa]
+  double innerWallShearStress() const { return tauI_; }          ///< [Pa]
+  double torquePerLength() const { return tauI_ * 2.0 * M_PI * Ri_ * Ri_; }  ///< [N]
+  /// the radius beyond which the material is at rest (Ro if it shears everywhere)
+  double bandEdge() const { return bandEdge(tauI_, Pi_); }
+  double shearRateAt(double r) const { return state(r, tauI_, Pi_).gHat / law_.timeScale(); }
+  double solidFraction(double r) const { return state(r, tauI_, Pi_).phi; }
+  /// angular velocity at r: int_r^Ro gammaDot/r' dr' (outer wall at rest)
+  double omega(double r) const { return omegaFrom(r, tauI_, Pi_); }
+  double velocity(double r) const { return r * omega(r); }  ///< azimuthal [m/s]
+
+ private:
+  MigrationState state(double r, double tauI, double Pi) const {
+    const double x = r / Ri_;
+    return migrationState(law_, tauI / (x * x), Pi * std::pow(x, beta_));
+  }
+  // tau/P = (taui/Pi) (r/Ri)^-(2 + beta) falls to mu(0) at the edge
+  double bandEdge(double tauI, double Pi) const {
+    const double mu0 = stressRatio(law_.coefficients().stressRatio, 0.0).mu;
+    return std::min(Ro_, Ri_ * std::pow(tauI / (mu0 * Pi), 1.0 / (2.0 + beta_)));
+  }
+  double meanPhi(double tauI, double Pi) const {
+    const double edge = std::max(Ri_, bandEdge(tauI, Pi));
+    auto f = [&](double r) { return r * state(r, tauI, Pi).phi; };
+    const double sum = integrate(f, Ri_, edge, 32) + integrate(f, edge, Ro_, 16);
+    return 2.0 * sum / (Ro_ * Ro_ - Ri_ * Ri_);
+  }
+  double innerPressure(double tauI) const {
+    return solveIncreasing([&](double Pi) { return meanPhi(tauI, Pi); }, phiMean_, tauI, tauI,
+                           "TaylorCouetteMigrationProfile: the mean phi");
+  }
+  double omegaFrom(double r, double tauI, double Pi) const {
+    const double edge = bandEdge(tauI, Pi);
+    if (r >= edge) return 0.0;
+    auto f = [&](double rr) { return state(rr, tauI, Pi).gHat / (law_.timeScale() * rr); };
+    return integrate(f, r, edge, 32);
+  }
+  double omegaInner(double tauI) const { return omegaFrom(Ri_, tauI, innerPressure(tauI)); }
+
+  const NessSunLaw& law_;
+  double phiMean_, Ri_, Ro_, beta_;
+  double tauI_ = 0.0, Pi_ = 0.0;
 };
 
 /// The shape at rest of a yield-stress material (yield stress tau_y, density

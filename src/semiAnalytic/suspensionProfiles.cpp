@@ -8,6 +8,8 @@
 //   suspensionProfiles channelMigration --coeffs C --phi 0.55 --G 2.3 --h 5e-3
 //       [--foam-y Y --foam-u U --foam-phi PHI --csv out.csv --tol-u 0.01 --tol-phi 0.01]
 //       (the steady state of shear-induced migration, --phi the mean)
+//   suspensionProfiles taylorCouetteMigration --coeffs C --phi 0.55 --Ri 0.01 --Ro 0.03 --omega 1
+//       [--lambda2 0.8 --foam-y C --foam-u U --foam-phi PHI --csv out.csv --tol-u 0.01 --tol-phi 0.01]
 //   suspensionProfiles pipe --coeffs C --phi 0.6 --G 46 --R 5e-3
 //       [--foam-y C --foam-u U --foam-v V --csv out.csv --tol-u 0.01 --tol-q 0.01]
 //       (axisymmetric pipe along x: the profile and the flow rate)
@@ -114,23 +116,22 @@ bool withinTolerance(const char* what, double error, double tol) {
   return true;
 }
 
-// Compare OpenFOAM's profile with the semi-analytic one at its positions.
-int compare(const Comparison& c, const std::function<double(double)>& exact, double tauExact,
-            double rho, const char* posName, int velComponent) {
-  if (c.foamY.empty() || c.foamU.empty()) return 0;
+// OpenFOAM's cell positions and velocities as the profile sees them:
+// cylindrical (Taylor-Couette) r = hypot(x, y) with the azimuthal velocity
+// (-y ux + x uy)/r; axial (the pipe along x) r = hypot(y, z) with ux; else
+// y with the velComponent-th component
+void positionsAndVelocities(const Comparison& c, int velComponent, std::vector<double>& pos,
+                            std::vector<double>& u) {
   const std::string &cText = fileText(c.foamY), &uText = fileText(c.foamU);
-  std::vector<double> pos, u;
+  pos.clear(), u.clear();
   if (c.radialComponent >= 0) {
-    // cylindrical: r from (x, y), azimuthal velocity (-y ux + x uy)/r
     const auto x = foamComponent(cText, 0), y = foamComponent(cText, 1);
     const auto ux = foamComponent(uText, 0), uy = foamComponent(uText, 1);
-    for (size_t i = 0; i < x.size(); ++i) {
-      const double r = std::hypot(x[i], y[i]);
-      pos.push_back(r);
-      u.push_back((-y[i] * ux[i] + x[i] * uy[i]) / r);
-    }
+    for (size_t i = 0; i < x.size(); ++i) pos.push_back(std::hypot(x[i], y[i]));
+    if (ux.size() != x.size()) u.assign(ux.size(), 0.0);  // the caller reports the mismatch
+    else
+      for (size_t i = 0; i < x.size(); ++i) u.push_back((-y[i] * ux[i] + x[i] * uy[i]) / pos[i]);
   } else if (c.axial) {
-    // pipe along x: r from (y, z), axial velocity ux
     const auto y = foamComponent(cText, 1), z = foamComponent(cText, 2);
     for (size_t i = 0; i < y.size(); ++i) pos.push_back(std::hypot(y[i], z[i]));
     u = foamComponent(uText, 0);
@@ -138,6 +139,14 @@ int compare(const Comparison& c, const std::function<double(double)>& exact, dou
     pos = foamComponent(cText, 1);
     u = foamComponent(uText, velComponent);
   }
+}
+
+// Compare OpenFOAM's profile with the semi-analytic one at its positions.
+int compare(const Comparison& c, const std::function<double(double)>& exact, double tauExact,
+            double rho, const char* posName, int velComponent) {
+  if (c.foamY.empty() || c.foamU.empty()) return 0;
+  std::vector<double> pos, u;
+  positionsAndVelocities(c, velComponent, pos, u);
   if (pos.size() != u.size()) {
     std::cerr << "suspensionProfiles: " << pos.size() << " positions but " << u.size()
               << " velocities\n";
@@ -172,31 +181,33 @@ int compare(const Comparison& c, const std::function<double(double)>& exact, dou
   return ok ? 0 : 1;
 }
 
-// channelMigration: the relative L2 errors of OpenFOAM's phi and U (cell
-// values at the cell centres' y) against the steady migration profile
-int compareMigration(const Comparison& c, const std::string& foamPhi, double tolPhi,
-                     const ChannelMigrationProfile& p) {
+// The steady migration states: the relative L2 errors of OpenFOAM's phi and
+// U (cell values at the cell centres' positions, as positionsAndVelocities
+// takes them) against the semi-analytic profiles phiExact and uExact
+int compareMigration(const Comparison& c, const std::string& foamPhi, double tolPhi, const char* posName,
+                     const std::function<double(double)>& phiExact,
+                     const std::function<double(double)>& uExact) {
   if (c.foamY.empty() || c.foamU.empty() || foamPhi.empty()) return 0;
-  const auto y = foamComponent(fileText(c.foamY), 1);
-  const auto u = foamComponent(fileText(c.foamU), 0);
+  std::vector<double> pos, u;
+  positionsAndVelocities(c, 0, pos, u);
   const auto phi = foamNumbers(fileText(foamPhi));
-  if (y.size() != u.size() || y.size() != phi.size()) {
-    std::cerr << "suspensionProfiles: " << y.size() << " positions, " << u.size() << " velocities and "
+  if (pos.size() != u.size() || pos.size() != phi.size()) {
+    std::cerr << "suspensionProfiles: " << pos.size() << " positions, " << u.size() << " velocities and "
               << phi.size() << " solid fractions\n";
     return 2;
   }
   RelativeL2 l2u, l2phi;
-  Csv csv("y,phi_openfoam,phi_semianalytic,U_openfoam,U_semianalytic");
-  for (size_t k : increasingOrder(y)) {
-    const double ue = p.velocity(y[k]), pe = p.solidFraction(y[k]);
+  Csv csv(std::string(posName) + ",phi_openfoam,phi_semianalytic,U_openfoam,U_semianalytic");
+  for (size_t k : increasingOrder(pos)) {
+    const double ue = uExact(pos[k]), pe = phiExact(pos[k]);
     l2u.add(u[k], ue);
     l2phi.add(phi[k], pe);
-    csv.row({y[k], phi[k], pe, u[k], ue});
+    csv.row({pos[k], phi[k], pe, u[k], ue});
   }
   csv.write(c.csv);
   const double errU = l2u.error(), errPhi = l2phi.error();
-  std::printf("solid fraction profile: relative L2 error %.3e over %zu cells\n", errPhi, y.size());
-  std::printf("velocity profile: relative L2 error %.3e over %zu cells\n", errU, y.size());
+  std::printf("solid fraction profile: relative L2 error %.3e over %zu cells\n", errPhi, pos.size());
+  std::printf("velocity profile: relative L2 error %.3e over %zu cells\n", errU, pos.size());
   const bool okPhi = withinTolerance("solid fraction", errPhi, tolPhi);
   const bool okU = withinTolerance("velocity", errU, c.tolU);
   return okPhi && okU ? 0 : 1;
@@ -342,6 +353,19 @@ int main(int argc, char** argv) {
   mi->add_option("--foam-phi", foamPhi, "OpenFOAM solid fraction (foamDictionary -value of the phi field)");
   mi->add_option("--tol-phi", tolPhi, "fail above this relative L2 solid fraction error");
 
+  double lambda2 = 0.8;
+  CLI::App* tm = app.add_subcommand("taylorCouetteMigration",
+                                    "steady shear-induced migration in wide-gap Taylor-Couette (suspension balance model), --phi the mean");
+  common(tm);
+  tm->add_option("--Ri", Ri, "inner radius [m]")->required()->check(CLI::PositiveNumber);
+  tm->add_option("--Ro", Ro, "outer radius [m]")->required()->check(CLI::PositiveNumber);
+  tm->add_option("--omega", omega, "inner angular velocity [rad/s]")->required()->check(CLI::PositiveNumber);
+  tm->add_option("--lambda2", lambda2, "the gradient-direction normal stress ratio of the migration model, (0, 1]")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  tm->add_option("--foam-phi", foamPhi, "OpenFOAM solid fraction (foamDictionary -value of the phi field)");
+  tm->add_option("--tol-phi", tolPhi, "fail above this relative L2 solid fraction error");
+
   double R0 = 0.0, H0 = 0.0, gravity = 9.81, tolShape = -1.0, tolVolume = -1.0;
   std::string foamC, foamAlpha, shapeCsv, regime = "spread";
   CLI::App* sl = app.add_subcommand("slump", "a cylinder released on a plate (axis along y): its shape at rest, spread and slump regimes");
@@ -418,7 +442,22 @@ int main(int argc, char** argv) {
       std::printf("  phi: centre %.5f, wall %.5f (phiC %.4g); U centre %.6g m/s\n", p.solidFraction(h),
                   p.solidFraction(0.0), law.coefficients().phiC, p.velocity(h));
       describe(law, p.solidFraction(0.0), p.shearRateAt(h), "at the wall");
-      return compareMigration(cmp, foamPhi, tolPhi, p);
+      return compareMigration(cmp, foamPhi, tolPhi, "y", [&](double y) { return p.solidFraction(y); },
+                              [&](double y) { return p.velocity(y); });
+    }
+    if (tm->parsed()) {
+      if (!(Ro > Ri)) throw std::runtime_error("--Ro must exceed --Ri");
+      if (!(lambda2 > 0.0)) throw std::runtime_error("--lambda2 must be in (0, 1]");
+      const TaylorCouetteMigrationProfile p(law, phi, Ri, Ro, omega, lambda2);
+      std::printf("taylorCouetteMigration: mean phi %.4g, lambda2 %.4g: P(r) = %.6g Pa (r/Ri)^%.4g, inner wall stress %.6g Pa, torque %.6g N (per m), sheared band to r = %.5g m (%.1f%% of the gap)\n",
+                  phi, lambda2, p.innerPressure(), (1.0 - lambda2) / lambda2, p.innerWallShearStress(),
+                  p.torquePerLength(), p.bandEdge(), 100.0 * (p.bandEdge() - Ri) / (Ro - Ri));
+      std::printf("  phi: inner wall %.5f, outer wall %.5f (phiC %.4g)\n", p.solidFraction(Ri),
+                  p.solidFraction(Ro), law.coefficients().phiC);
+      describe(law, p.solidFraction(Ri), p.shearRateAt(Ri), "at the inner wall");
+      cmp.radialComponent = 0;
+      return compareMigration(cmp, foamPhi, tolPhi, "r", [&](double r) { return p.solidFraction(r); },
+                              [&](double r) { return p.velocity(r); });
     }
     if (sl->parsed()) {
       const double tauY = law.yieldStress(phi);

@@ -8,28 +8,16 @@
 #include <cmath>
 
 #include "Profiles.hpp"
+#include "TutorialMaterial.hpp"
 
 using namespace suspension;
-
-namespace {
-
-NessSunLaw material(double kn) {
-  SuspensionMaterial m;
-  m.d = 1e-4;
-  m.rho = 1000;
-  m.kn = kn;
-  m.etaF = 1e-3;
-  return NessSunLaw(NessSunCoefficients(), m);
-}
-
-}  // namespace
 
 TEST(ChannelMigrationProfile, EveryPointHasTheUniformPressureAndTheMomentumBalance) {
   const double h = 5e-3;
   for (double kn : {1.0, 100.0})
     for (double G : {0.007, 2.0})
       for (double phiMean : {0.45, 0.55}) {
-        const NessSunLaw law = material(kn);
+        const NessSunLaw law = tutorialMaterial(kn);
         const ChannelMigrationProfile p(law, phiMean, G, h);
         const double P0 = p.pressure(), sy = p.plugHalfWidth();
         ASSERT_GT(sy, 0.0);
@@ -61,7 +49,7 @@ TEST(ChannelMigrationProfile, EveryPointHasTheUniformPressureAndTheMomentumBalan
 }
 
 TEST(ChannelMigrationProfile, VelocityFallsAtTheShearRate) {
-  const NessSunLaw law = material(1.0);
+  const NessSunLaw law = tutorialMaterial(1.0);
   const double h = 5e-3, G = 0.007;
   const ChannelMigrationProfile p(law, 0.5, G, h);
   EXPECT_EQ(p.velocity(0.0), 0.0);

@@ -10,19 +10,11 @@
 #include <cmath>
 
 #include "Profiles.hpp"
+#include "TutorialMaterial.hpp"
 
 using namespace suspension;
 
 namespace {
-
-NessSunLaw material() {
-  SuspensionMaterial m;
-  m.d = 1e-4;
-  m.rho = 1000;
-  m.kn = 1;
-  m.etaF = 1e-3;
-  return NessSunLaw(NessSunCoefficients(), m);
-}
 
 double simpsonFlowRate(const PipeProfile& p, double R, int n) {
   double sum = 0.0;
@@ -36,7 +28,7 @@ double simpsonFlowRate(const PipeProfile& p, double R, int n) {
 }  // namespace
 
 TEST(PipeProfile, MomentumBalanceAndFlowRateByAnIndependentQuadrature) {
-  const NessSunLaw law = material();
+  const NessSunLaw law = tutorialMaterial();
   const double R = 5e-3, rho = 1000;
   for (double phi : {0.5, 0.58, 0.6})
     for (double G : {0.05, 3.0, 60.0}) {
@@ -56,7 +48,7 @@ TEST(PipeProfile, MomentumBalanceAndFlowRateByAnIndependentQuadrature) {
 }
 
 TEST(PipeProfile, ViscousLimitIsHagenPoiseuille) {
-  const NessSunLaw law = material();
+  const NessSunLaw law = tutorialMaterial();
   const double R = 5e-3, phi = 0.5, G = 1e-6;
   const PipeProfile p(law, phi, G, R);
   // the law's viscosity at the wall rate; Newtonian to within sqrt(gHat)
@@ -68,7 +60,7 @@ TEST(PipeProfile, ViscousLimitIsHagenPoiseuille) {
 }
 
 TEST(PipeProfile, AbovePhiCThePlugMovesAsOneAndEndsAtTheYieldStress) {
-  const NessSunLaw law = material();
+  const NessSunLaw law = tutorialMaterial();
   const double R = 5e-3, phi = 0.6, rho = 1000;
   const double tauY = law.yieldStress(phi);
   const double G = 4.0 * tauY / (rho * R);  // the plug over half the radius

@@ -1,0 +1,100 @@
+// The steady Taylor-Couette migration state (src/semiAnalytic/Profiles.hpp,
+// TaylorCouetteMigrationProfile) checked by the law run forwards and by
+// finite differences of its own profiles: the radial balance of the
+// particle stress, the torque balance, the mean, the inner rotation and the
+// rest beyond the band edge. None of these uses the P ~ r^beta the class
+// solves with.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "Profiles.hpp"
+#include "TutorialMaterial.hpp"
+
+using namespace suspension;
+
+namespace {
+
+const double Ri = 0.01, Ro = 0.03;
+
+}  // namespace
+
+TEST(TaylorCouetteMigrationProfile, TheParticleStressIsInRadialBalance) {
+  const NessSunLaw law = tutorialMaterial();
+  for (double lambda2 : {0.8, 0.5, 1.0})
+    for (double phiMean : {0.45, 0.55}) {
+      const TaylorCouetteMigrationProfile p(law, phiMean, Ri, Ro, 1.0, lambda2);
+      // Sigma_rr = -lambda2 Pi, Sigma_tt = -Pi with Pi = 3P/(1 + lambda2 +
+      // lambda3): d Sigma_rr/dr + (Sigma_rr - Sigma_tt)/r = 0, with P from
+      // the law at the profile's own (phi, gammaDot)
+      auto P = [&](double r) { return law.pressure(p.solidFraction(r), p.shearRateAt(r)); };
+      const double edge = p.bandEdge();
+      for (int k = 1; k < 20; ++k) {
+        const double r = Ri + (Ro - Ri) * k / 20.0;
+        if (std::fabs(r - edge) < 1.5e-3) continue;  // the kink at the band edge
+        // in the band, P is accurate to ~1e-15; at rest PQS ~ x^(2/3) with x =
+        // phi - phiC (1e-10 here) gives P only to 1e-15/x: a wider
+        // difference and a tolerance to match
+        const double x = p.solidFraction(r) - law.coefficients().phiC;
+        const bool atRest = r > edge;
+        const double dr = atRest ? 1e-4 : 1e-5, tol = atRest ? 1e-5 + 1e-15 / x * r / dr : 1e-5;
+        const double dSrr = -lambda2 * (P(r + dr) - P(r - dr)) / (2 * dr);
+        const double hoop = (-lambda2 * P(r) + P(r)) / r;
+        EXPECT_NEAR((dSrr + hoop) / (P(r) / r), 0.0, tol)
+            << "lambda2 " << lambda2 << " phi " << phiMean << " r " << r << (atRest ? " at rest" : "");
+      }
+    }
+}
+
+TEST(TaylorCouetteMigrationProfile, TorqueMeanAndRotation) {
+  const NessSunLaw law = tutorialMaterial();
+  for (double omega : {1.0, 30.0})
+    for (double phiMean : {0.45, 0.55}) {
+      const TaylorCouetteMigrationProfile p(law, phiMean, Ri, Ro, omega, 0.8);
+      const double edge = p.bandEdge();
+      // sigma_rtheta r^2 uniform in the band, from the law forwards
+      const double T = p.innerWallShearStress() * Ri * Ri;
+      for (int k = 0; k <= 20; ++k) {
+        const double r = Ri + (Ro - Ri) * k / 20.0;
+        const double phi = p.solidFraction(r), gd = p.shearRateAt(r);
+        if (!(edge < Ro && r > edge)) {
+          EXPECT_NEAR(law.shearStress(phi, gd) * r * r / T, 1.0, 1e-7) << "r " << r;
+        } else {
+          // at rest, held by the yield stress: PQS(phi) = P(r)
+          EXPECT_EQ(gd, 0.0) << "r " << r;
+          EXPECT_GE(phi, law.coefficients().phiC);
+          EXPECT_LE(T / (r * r), law.yieldStress(phi) * (1 + 1e-9)) << "r " << r;
+        }
+      }
+      // the mean over the annulus' area, by a trapezoidal rule of its own
+      const int n = 20000;
+      double sum = 0.0, area = 0.0;
+      for (int k = 0; k <= n; ++k) {
+        const double r = Ri + (Ro - Ri) * k / n, w = (k == 0 || k == n ? 0.5 : 1.0) * r;
+        sum += w * p.solidFraction(r), area += w;
+      }
+      EXPECT_NEAR(sum / area, phiMean, 2e-6) << "omega " << omega << " phi " << phiMean;
+      // the inner wall turns at omega, the outer is at rest, and
+      // d omega/dr = -gammaDot/r
+      EXPECT_NEAR(p.omega(Ri) / omega, 1.0, 1e-9);
+      EXPECT_EQ(p.omega(Ro), 0.0);
+      for (double r : {0.012, 0.016}) {
+        if (r >= edge) continue;
+        const double dr = 1e-7;
+        const double slope = (p.omega(r + dr) - p.omega(r - dr)) / (2 * dr);
+        EXPECT_NEAR(-slope * r / p.shearRateAt(r), 1.0, 1e-5) << "r " << r;
+      }
+    }
+}
+
+TEST(TaylorCouetteMigrationProfile, ParticlesLeaveTheInnerCylinder) {
+  // migration runs down the shear-rate gradient: phi rises outwards
+  const NessSunLaw law = tutorialMaterial();
+  const TaylorCouetteMigrationProfile p(law, 0.5, Ri, Ro, 1.0, 0.8);
+  EXPECT_LT(p.solidFraction(Ri), 0.5);
+  EXPECT_GT(p.solidFraction(Ro), 0.5);
+  for (int k = 0; k < 20; ++k) {
+    const double r = Ri + (Ro - Ri) * k / 20.0;
+    EXPECT_LE(p.solidFraction(r), p.solidFraction(r + (Ro - Ri) / 20.0) + 1e-12) << "r " << r;
+  }
+}
