@@ -20,6 +20,7 @@ License
 #include "IStringStream.H"
 #include "OStringStream.H"
 #include "calculatedFvPatchFields.H"
+#include "cyclicFvPatch.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -262,7 +263,6 @@ bool Foam::functionObjects::suspensionMigration::execute()
             << ": give both the same phiField" << exit(FatalError);
     }
     volScalarField& alpha = lookupObjectRef<volScalarField>(phiFieldName_);
-    const surfaceScalarField& F = lookupObject<surfaceScalarField>("phi");
     const volVectorField& U = lookupObject<volVectorField>("U");
 
     if (solidVolume0_ < 0)
@@ -280,6 +280,34 @@ bool Foam::functionObjects::suspensionMigration::execute()
         );
     };
     const word calc(calculatedFvPatchScalarField::typeName);
+
+    // The flow's volume flux, with the two sides of each cyclic pair made
+    // exact opposites (their antisymmetric part). A flow solver leaves them
+    // opposite only to its tolerance (1.6e-11 of the azimuthal flux through
+    // the 1-degree sector of tutorials/TaylorCouetteMigration), and where a
+    // strong flow crosses the pair that mismatch, times phi, is a source of
+    // solid: 1e-10 of the solid volume per step there. Internal and
+    // processor faces carry one flux for both cells and conserve as they are.
+    surfaceScalarField F
+    (
+        scratch("migrationVolumeFlux"), lookupObject<surfaceScalarField>("phi")
+    );
+    forAll(mesh_.boundary(), patchi)
+    {
+        if (isA<cyclicFvPatch>(mesh_.boundary()[patchi]))
+        {
+            const cyclicFvPatch& cp =
+                refCast<const cyclicFvPatch>(mesh_.boundary()[patchi]);
+            if (cp.owner())
+            {
+                scalarField& own = F.boundaryFieldRef()[patchi];
+                scalarField& nbr = F.boundaryFieldRef()[cp.neighbPatchID()];
+                const scalarField half(0.5*(own - nbr));
+                own = half;
+                nbr = -half;
+            }
+        }
+    }
 
     // A = 3 Q/(1 + lambda2 + lambda3) of the local shear frame (U is fixed
     // over the step)
