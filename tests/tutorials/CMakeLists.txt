@@ -41,8 +41,16 @@ add_test(NAME tutorials.demShear.reproductionQuick COMMAND ${run} demShear/repro
 add_test(NAME tutorials.channelMigration.phi45 COMMAND ${run} channelMigration phi45 -cells 40 -iterations 4000 -tol-phi 5e-3 -tol-u 5e-3 -tol-mass 1e-12)
 add_test(NAME tutorials.channelMigration.phi55 COMMAND ${run} channelMigration phi55 -cells 40 -iterations 4000 -tol-phi 5e-3 -tol-u 1e-2 -tol-mass 1e-12)
 add_test(NAME tutorials.channelMigration.parallel COMMAND ${run} channelMigration phi55 -cells 40 -iterations 4000 -parallel -tol-phi 5e-3 -tol-u 1e-2 -tol-mass 1e-12)
+# Migration in wide-gap Taylor-Couette, against the radial balance of the
+# particle stress (40 cells, 6000 iterations; tolerances from
+# tutorials/TaylorCouetteMigration's mesh table): lambda2 0.8 and 0.5 (the
+# steady state depends on it), and decomposed on 2 ranks (the solid volume
+# then walks by ~3e-12 a step with the linear solves)
+add_test(NAME tutorials.TaylorCouetteMigration.phi55 COMMAND ${run} TaylorCouetteMigration phi55 -cells 40 -iterations 6000 -tol-phi 3e-3 -tol-u 5e-3 -tol-mass 1e-10)
+add_test(NAME tutorials.TaylorCouetteMigration.lambda2 COMMAND ${run} TaylorCouetteMigration phi55 -lambda2 0.5 -cells 40 -iterations 6000 -tol-phi 3e-3 -tol-u 5e-3 -tol-mass 1e-10)
+add_test(NAME tutorials.TaylorCouetteMigration.parallel COMMAND ${run} TaylorCouetteMigration phi55 -cells 40 -iterations 6000 -parallel -tol-phi 3e-3 -tol-u 5e-3 -tol-mass 2e-9)
 
 # The decomposed runs take two cores each: ctest -j2 runs them alone, not
 # beside another (two mpirun jobs on two cores poll each other to a crawl)
 set_tests_properties(tutorials.channel.parallel tutorials.channelMigration.parallel tutorials.pipe.parallel
-                     PROPERTIES PROCESSORS 2)
+                     tutorials.TaylorCouetteMigration.parallel PROPERTIES PROCESSORS 2)
