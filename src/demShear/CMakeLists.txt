@@ -8,8 +8,8 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 # Everything but main, so that the tests link the same code
 add_library(demShearCore STATIC
   Simulation.cpp
-  Sweep.cpp
-  analysis/Fit.cpp
+  calibration/Sweep.cpp
+  calibration/Fit.cpp
   commands/Bench.cpp
   commands/Microstructure.cpp
   physics/ForceField.cpp

@@ -5,9 +5,9 @@
 add_executable(demShearTests
   state/BoxTest.cpp state/NeighbourListTest.cpp
   physics/PairForcesTest.cpp physics/ForceFieldThreadsTest.cpp
-  analysis/StressTest.cpp analysis/CorrelationTest.cpp analysis/FitTest.cpp analysis/MicrostructureTest.cpp
+  analysis/StressTest.cpp analysis/CorrelationTest.cpp analysis/MicrostructureTest.cpp
   io/CoefficientsFileTest.cpp io/ConfigTest.cpp
-  SimulationTest.cpp SweepTest.cpp)
+  SimulationTest.cpp calibration/SweepTest.cpp calibration/FitTest.cpp)
 target_include_directories(demShearTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(demShearTests PRIVATE SVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(demShearTests PRIVATE demShearCore GTest::gtest_main)

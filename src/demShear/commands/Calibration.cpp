@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "analysis/Fit.hpp"
+#include "calibration/Fit.hpp"
 #include "io/CoefficientsFile.hpp"
 #include "io/Config.hpp"
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "Simulation.hpp"
-#include "Sweep.hpp"
+#include "calibration/Sweep.hpp"
 
 namespace demShear {
 

@@ -8,8 +8,8 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 
-#include "Sweep.hpp"
-#include "analysis/Fit.hpp"
+#include "calibration/Sweep.hpp"
+#include "calibration/Fit.hpp"
 #include "io/FlowCurveTable.hpp"
 
 using namespace demShear;

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "NessSunSchema.hpp"
-#include "analysis/Fit.hpp"
+#include "calibration/Fit.hpp"
 
 using namespace demShear;
 
