@@ -51,8 +51,12 @@ Description
     Coupling: phi is the field the NessSun model reads (phiField); the
     viscosity follows it at the next correct(), phi is written with the case.
 
+    The two sides of each cyclic pair get the antisymmetric part of the
+    flow's flux (a solver leaves them opposite to its tolerance only, which
+    times phi would create solid where the flow crosses the pair).
     Solvers: simpleFoam as pseudo-time (deltaT: seconds of migration per
-    iteration) reaches the steady state of the validation; pimpleFoam runs
+    iteration) reaches the steady states of the validation (channel and
+    Taylor-Couette tutorials); pimpleFoam runs
     but see the README: in plug flows its momentum predictor lets round-off
     in the cross-stream velocity grow, and without the predictor the plug's
     velocity does not converge.
@@ -79,7 +83,9 @@ Usage
         }
     }
     \endverbatim
-    fvSchemes needs div(phi,<phiField>) (e.g. bounded Gauss vanLeer), and
+    fvSchemes needs div(phi,<phiField>) (e.g. Gauss vanLeer; bounded Gauss
+    only where the flow is exactly divergence-free, as its -phi div(phi)
+    term is not conservative), and
     fvSolution an asymmetric solver for <phiField> (the Jacobian is not
     symmetric), e.g. PBiCGStab with DILU and a tight tolerance.
 

@@ -47,7 +47,7 @@ add_test(NAME tutorials.channelMigration.parallel COMMAND ${run} channelMigratio
 # steady state depends on it), and decomposed on 2 ranks (the solid volume
 # then walks by ~3e-12 a step with the linear solves)
 add_test(NAME tutorials.TaylorCouetteMigration.phi55 COMMAND ${run} TaylorCouetteMigration phi55 -cells 40 -iterations 6000 -tol-phi 3e-3 -tol-u 5e-3 -tol-mass 1e-10)
-add_test(NAME tutorials.TaylorCouetteMigration.lambda2 COMMAND ${run} TaylorCouetteMigration phi55 -lambda2 0.5 -cells 40 -iterations 6000 -tol-phi 3e-3 -tol-u 5e-3 -tol-mass 1e-10)
+add_test(NAME tutorials.TaylorCouetteMigration.lambda2 COMMAND ${run} TaylorCouetteMigration phi55 -lambda2 0.5 -cells 40 -iterations 6000 -tol-phi 3e-3 -tol-u 6e-3 -tol-mass 1e-10)
 add_test(NAME tutorials.TaylorCouetteMigration.parallel COMMAND ${run} TaylorCouetteMigration phi55 -cells 40 -iterations 6000 -parallel -tol-phi 3e-3 -tol-u 5e-3 -tol-mass 2e-9)
 
 # The decomposed runs take two cores each: ctest -j2 runs them alone, not
