@@ -17,6 +17,35 @@ std::string where(const toml::node& n, const std::string& path, const std::strin
   return s.str();
 }
 
+// What a setting's value must be, for messages
+const char* kind(const Setting& k) {
+  return k.real ? "a number" : k.integer ? "an integer" : k.boolean ? "true or false" : "a string";
+}
+
+// The one conversion of a TOML value into a setting, for the file's nodes
+// and for a flag's or preset's text alike (Setting::set reads that text as
+// the TOML value it spells); false when the value is not of the setting's kind
+bool assign(const Setting& k, RunConfig& c, const toml::node& node) {
+  if (k.real) {
+    const auto v = node.value<double>();
+    if (v) c.*k.real = *v;
+    return bool(v);
+  }
+  if (k.integer) {
+    const auto v = node.value<std::int64_t>();
+    if (v && node.is_integer()) c.*k.integer = *v;
+    return v && node.is_integer();
+  }
+  if (k.boolean) {
+    const auto v = node.value<bool>();
+    if (v) c.*k.boolean = *v;
+    return bool(v);
+  }
+  const auto v = node.value<std::string>();
+  if (v) c.*k.text = *v;
+  return bool(v);
+}
+
 }  // namespace
 
 void RunConfig::readToml(const std::string& path, const std::vector<std::string>& otherTables) {
@@ -53,23 +82,7 @@ void RunConfig::readToml(const std::string& path, const std::vector<std::string>
       }
       const std::string full = table + "." + key;
       if (!found) throw ConfigError(where(node, path, full) + ": unknown key (allowed in [" + table + "]: " + allowed + ")");
-      if (found->real) {
-        auto v = node.value<double>();
-        if (!v) throw ConfigError(where(node, path, full) + ": must be a number");
-        this->*(found->real) = *v;
-      } else if (found->integer) {
-        auto v = node.value<std::int64_t>();
-        if (!v || !node.is_integer()) throw ConfigError(where(node, path, full) + ": must be an integer");
-        this->*(found->integer) = *v;
-      } else if (found->boolean) {
-        auto v = node.value<bool>();
-        if (!v) throw ConfigError(where(node, path, full) + ": must be true or false");
-        this->*(found->boolean) = *v;
-      } else {
-        auto v = node.value<std::string>();
-        if (!v) throw ConfigError(where(node, path, full) + ": must be a string");
-        this->*(found->text) = *v;
-      }
+      if (!assign(*found, *this, node)) throw ConfigError(where(node, path, full) + ": must be " + kind(*found));
       source[found->name] = where(node, path, full);
     }
   }
@@ -152,27 +165,18 @@ std::string Setting::value(const RunConfig& c, int digits) const {
 }
 
 void Setting::set(RunConfig& c, const std::string& t, const std::string& where) const {
-  try {
-    std::size_t used = 0;
-    if (real) {
-      const double v = std::stod(t, &used);
-      if (used != t.size()) throw std::invalid_argument("trailing");
-      c.*real = v;
-    } else if (integer) {
-      const long long v = std::stoll(t, &used);
-      if (used != t.size()) throw std::invalid_argument("trailing");
-      c.*integer = v;
-    } else if (boolean) {
-      if (t == "true" || t == "1" || t == "yes" || t == "on") c.*boolean = true;
-      else if (t == "false" || t == "0" || t == "no" || t == "off") c.*boolean = false;
-      else throw std::invalid_argument("not a boolean");
-    } else {
-      c.*text = t;
-    }
-  } catch (const std::exception&) {
-    throw ConfigError(where + " must be " +
-                      (real ? "a number" : integer ? "an integer" : "true or false") + ", got " + t);
+  if (text) {  // the text as it is (a TOML string would need quotes)
+    c.*text = t;
+    return;
   }
+  // the flag's text as the TOML value it spells: the same literals as the file
+  bool ok = false;
+  try {
+    const toml::table v = toml::parse("v = " + t);
+    ok = v.size() == 1 && v.get("v") && assign(*this, c, *v.get("v"));
+  } catch (const toml::parse_error&) {
+  }
+  if (!ok) throw ConfigError(where + " must be " + kind(*this) + ", got " + t);
 }
 
 const std::vector<Setting>& settings() {

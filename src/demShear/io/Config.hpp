@@ -85,8 +85,9 @@ struct Setting {
 
   /// The value as text (numbers with 17 digits: read back exactly; fewer for people)
   std::string value(const RunConfig& c, int digits = 17) const;
-  /// Set from text (a flag's argument); a wrong type or choice throws
-  /// ConfigError naming `where`
+  /// Set from text (a flag's argument, a preset's value), read as the TOML
+  /// value it spells: the literals the file accepts (0.5, 1e-3, 2_000,
+  /// true), no others; a wrong type throws ConfigError naming `where`
   void set(RunConfig& c, const std::string& text, const std::string& where) const;
 };
 /// Every setting, in the order of the TOML tables

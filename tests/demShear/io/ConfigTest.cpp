@@ -127,3 +127,45 @@ TEST(Config, ReadmeSettingsBlockAgreesWithTheTable) {
   }
   for (const auto& [key, value] : documented) ADD_FAILURE() << key << " is in the README but not a setting";
 }
+
+// A flag's text means what the same literal means in the file: Setting::set
+// reads it as a TOML value, so both accept and refuse the same things
+TEST(Config, FlagsAndTheFileReadTheSameLiterals) {
+  const Setting* phi = nullptr;
+  const Setting* particles = nullptr;
+  const Setting* torque = nullptr;
+  for (const Setting& k : settings()) {
+    if (std::string(k.name) == "phi") phi = &k;
+    if (std::string(k.name) == "particles") particles = &k;
+    if (std::string(k.name) == "lubricationTorque") torque = &k;
+  }
+  ASSERT_TRUE(phi && particles && torque);
+  struct Case {
+    const Setting* k;
+    const char* literal;
+  };
+  const Case cases[] = {{phi, "0.56"},      {phi, "5.6e-1"},     {phi, "+0.56"}, {phi, "1"},
+                        {phi, "0.5.6"},     {phi, "yes"},        {particles, "2_000"},
+                        {particles, "2000"}, {particles, "2e3"}, {particles, "20.5"},
+                        {torque, "true"},   {torque, "false"},   {torque, "yes"}, {torque, "1"}};
+  for (const Case& t : cases) {
+    RunConfig fromFile, fromFlag;
+    bool fileOk = true, flagOk = true;
+    try {
+      fromFile.readToml(writeToml("literal.toml", std::string("[") + t.k->table + "]\n" + t.k->key + " = " +
+                                                      t.literal + "\n"));
+    } catch (const ConfigError&) {
+      fileOk = false;
+    }
+    try {
+      t.k->set(fromFlag, t.literal, t.k->flag ? t.k->flag : t.k->name);
+    } catch (const ConfigError& e) {
+      flagOk = false;
+      EXPECT_NE(std::string(e.what()).find(std::string("got ") + t.literal), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(fileOk, flagOk) << t.k->name << " = " << t.literal;
+    if (fileOk && flagOk) {
+      EXPECT_EQ(t.k->value(fromFile), t.k->value(fromFlag)) << t.k->name << " = " << t.literal;
+    }
+  }
+}
