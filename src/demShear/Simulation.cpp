@@ -573,9 +573,7 @@ void Simulation::visitCheckpoint(Self& s, IO& io) {
   io.value(s.box_.strain);
   io.value(s.box_.L);
   io.value(s.integ_.dt);
-  for (auto* v : {&s.p_.x, &s.p_.y, &s.p_.z, &s.p_.vx, &s.p_.vy, &s.p_.vz, &s.p_.wx, &s.p_.wy, &s.p_.wz,
-                  &s.p_.radius})
-    io.vector(*v);
+  for (auto* v : Particles::stateFieldsOf(s.p_)) io.vector(*v);
   io.vector(s.list_.rowStart);
   io.vector(s.list_.partner);
   io.vector(s.list_.margin);

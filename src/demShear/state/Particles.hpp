@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <array>
 #include <vector>
 
 #include "Box.hpp"
@@ -28,9 +29,23 @@ struct Particles {
 
   std::size_t size() const noexcept { return x.size(); }
 
+  /// The arrays that hold the state (what a checkpoint keeps): positions,
+  /// velocities, spins and radii; P is Particles or const Particles
+  template <class P>
+  static auto stateFieldsOf(P& p) {
+    return std::array{&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz, &p.radius};
+  }
+  /// Those and the ones that follow from the radii (setRadius): every
+  /// per-particle array
+  template <class P>
+  static auto fieldsOf(P& p) {
+    const auto s = stateFieldsOf(p);
+    return std::array{s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], s[8], s[9],
+                      &p.mass, &p.inertia, &p.invMass, &p.invInertia};
+  }
+
   void resize(std::size_t n) {
-    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &radius, &mass, &inertia, &invMass, &invInertia})
-      v->assign(n, 0.0);
+    for (auto* v : fieldsOf(*this)) v->assign(n, 0.0);
   }
 
   Vec3 position(std::size_t i) const { return {x[i], y[i], z[i]}; }
@@ -49,7 +64,7 @@ struct Particles {
 
   /// Reorder: particle k becomes the old particle order[k]
   void permute(const std::vector<std::size_t>& order) {
-    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &radius, &mass, &inertia, &invMass, &invInertia}) {
+    for (auto* v : fieldsOf(*this)) {
       std::vector<double> old(*v);
       for (std::size_t k = 0; k < order.size(); ++k) (*v)[k] = old[order[k]];
     }
