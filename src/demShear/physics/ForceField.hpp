@@ -179,6 +179,10 @@ class ForceField {
   /// order. Every particle sees the same sequence of updates for any thread
   /// count and the sums are added slab by slab: neither the velocities nor
   /// the sums depend on which thread took which slab.
+  ///
+  /// The runs do this sweep fused into Integrator::step (sweepDampers inside
+  /// its parallel regions); this stand-alone phase is step()'s reference in
+  /// ForceFieldThreadsTest.
   void dampNormalLubrication(Particles& p, PairSums& sums, bool withSums);
 
   /// Whether dampNormalLubrication has dampers to sweep

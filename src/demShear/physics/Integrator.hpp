@@ -80,6 +80,11 @@ struct Integrator {
     return ff.computeKickDamp(p, box, list, dt, withSums, kickOwned);
   }
 
+  // kick and drift: the unfused phases that step() does in two parallel
+  // regions. The runs do not call them; they are step()'s reference
+  // (ForceFieldThreadsTest runs them one after the other against step()).
+
+  /// Half kick of every particle by the forces held in f
   void kick(Particles& p, const ForceField& f) const {
     forOwned(p, f, [&](std::size_t i) { kickOne(p, f, i); });
   }
