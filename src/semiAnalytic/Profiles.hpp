@@ -186,11 +186,16 @@ struct MigrationState {
   double gHat = 0.0;  ///< dimensionless shear rate (0 at rest)
 };
 
+/// mu(0): below this shear/pressure ratio the material is at rest
+inline double restStressRatio(const NessSunLaw& law) {
+  return stressRatio(law.coefficients().stressRatio, 0.0).mu;
+}
+
 inline MigrationState migrationState(const NessSunLaw& law, double tau, double P) {
   const StressRatioParams& sr = law.coefficients().stressRatio;
   const double PHat = P / law.stressScale(), mu = tau / P;
   MigrationState st;
-  if (mu > stressRatio(sr, 0.0).mu) {
+  if (mu > restStressRatio(law)) {
     double klo = 0.0, khi = 1.0;
     while (stressRatio(sr, khi).mu < mu) {
       khi *= 4.0;
@@ -291,8 +296,7 @@ class ChannelMigrationProfile {
     return migrationState(law_, law_.material().rho * G_ * s, P0);
   }
   double plugHalfWidth(double P0) const {
-    const double mu0 = stressRatio(law_.coefficients().stressRatio, 0.0).mu;
-    return std::min(h_, mu0 * P0 / (law_.material().rho * G_));
+    return std::min(h_, restStressRatio(law_) * P0 / (law_.material().rho * G_));
   }
   double meanPhi(double P0) const {
     const double sy = plugHalfWidth(P0);
@@ -350,8 +354,7 @@ class TaylorCouetteMigrationProfile {
   }
   // tau/P = (taui/Pi) (r/Ri)^-(2 + beta) falls to mu(0) at the edge
   double bandEdge(double tauI, double Pi) const {
-    const double mu0 = stressRatio(law_.coefficients().stressRatio, 0.0).mu;
-    return std::min(Ro_, Ri_ * std::pow(tauI / (mu0 * Pi), 1.0 / (2.0 + beta_)));
+    return std::min(Ro_, Ri_ * std::pow(tauI / (restStressRatio(law_) * Pi), 1.0 / (2.0 + beta_)));
   }
   double meanPhi(double tauI, double Pi) const {
     const double edge = std::max(Ri_, bandEdge(tauI, Pi));

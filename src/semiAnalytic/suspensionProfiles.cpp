@@ -446,8 +446,7 @@ int main(int argc, char** argv) {
                               [&](double y) { return p.velocity(y); });
     }
     if (tm->parsed()) {
-      if (!(Ro > Ri)) throw std::runtime_error("--Ro must exceed --Ri");
-      if (!(lambda2 > 0.0)) throw std::runtime_error("--lambda2 must be in (0, 1]");
+      // the profile refuses Ro <= Ri and lambda2 outside (0, 1], naming them
       const TaylorCouetteMigrationProfile p(law, phi, Ri, Ro, omega, lambda2);
       std::printf("taylorCouetteMigration: mean phi %.4g, lambda2 %.4g: P(r) = %.6g Pa (r/Ri)^%.4g, inner wall stress %.6g Pa, torque %.6g N (per m), sheared band to r = %.5g m (%.1f%% of the gap)\n",
                   phi, lambda2, p.innerPressure(), (1.0 - lambda2) / lambda2, p.innerWallShearStress(),
