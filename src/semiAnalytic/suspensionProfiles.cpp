@@ -125,14 +125,15 @@ void positionsAndVelocities(const Comparison& c, int velComponent, std::vector<d
   const std::string &cText = fileText(c.foamY), &uText = fileText(c.foamU);
   pos.clear(), u.clear();
   if (c.radialComponent >= 0) {
-    const auto x = foamComponent(cText, 0), y = foamComponent(cText, 1);
-    const auto ux = foamComponent(uText, 0), uy = foamComponent(uText, 1);
+    const auto c3 = foamComponents(cText), u3 = foamComponents(uText);
+    const auto &x = c3[0], &y = c3[1], &ux = u3[0], &uy = u3[1];
     for (size_t i = 0; i < x.size(); ++i) pos.push_back(std::hypot(x[i], y[i]));
     if (ux.size() != x.size()) u.assign(ux.size(), 0.0);  // the caller reports the mismatch
     else
       for (size_t i = 0; i < x.size(); ++i) u.push_back((-y[i] * ux[i] + x[i] * uy[i]) / pos[i]);
   } else if (c.axial) {
-    const auto y = foamComponent(cText, 1), z = foamComponent(cText, 2);
+    const auto c3 = foamComponents(cText);
+    const auto &y = c3[1], &z = c3[2];
     for (size_t i = 0; i < y.size(); ++i) pos.push_back(std::hypot(y[i], z[i]));
     u = foamComponent(uText, 0);
   } else {
@@ -227,7 +228,8 @@ struct Shape {
 };
 
 Shape measureShape(const std::string& cText, const std::string& alphaText) {
-  const auto x = foamComponent(cText, 0), y = foamComponent(cText, 1), z = foamComponent(cText, 2);
+  const auto c3 = foamComponents(cText);
+  const auto &x = c3[0], &y = c3[1], &z = c3[2];
   const auto alpha = foamNumbers(alphaText);
   if (x.size() != alpha.size())
     throw std::runtime_error(std::to_string(x.size()) + " cell centres but " +

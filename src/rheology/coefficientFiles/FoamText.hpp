@@ -60,13 +60,18 @@ inline std::vector<double> foamNumbers(const std::string& text) {
   return v;
 }
 
-/// The x, y or z components (component 0, 1, 2) of a vector field's values
-inline std::vector<double> foamComponent(const std::string& text, int component) {
+/// The x, y and z components of a vector field's values, from one parse
+inline std::array<std::vector<double>, 3> foamComponents(const std::string& text) {
   const std::vector<double> n = foamNumbers(text);
   if (n.size() % 3 != 0) throw std::runtime_error("not a vector list: " + text.substr(0, 80));
-  std::vector<double> out;
-  for (size_t i = component; i < n.size(); i += 3) out.push_back(n[i]);
+  std::array<std::vector<double>, 3> out;
+  for (size_t i = 0; i < n.size(); ++i) out[i % 3].push_back(n[i]);
   return out;
+}
+
+/// The x, y or z components (component 0, 1, 2) of a vector field's values
+inline std::vector<double> foamComponent(const std::string& text, int component) {
+  return foamComponents(text)[component];
 }
 
 /// Flat "key value;" pairs of the sub-dictionary `block` (e.g.
