@@ -447,8 +447,11 @@ bool Foam::functionObjects::suspensionMigration::execute()
     // solve conserves the solid volume whatever alphaK is, so the iterates
     // in between may be limited cell by cell: by maxDeltaPhi, and so that a
     // cell above phiC does not jump below it (PQS ~ x^(2/3) is concave with
-    // an unbounded slope at phiC, and the branch below is flat). The last
-    // iterate is an unlimited solve.
+    // an unbounded slope at phiC, and the branch below is far flatter),
+    // unless it is within the tolerance of phiC: where the root lies just
+    // below phiC the limiter's approach, a tenth of the way per iteration,
+    // would otherwise keep the change above the tolerance. The last iterate
+    // is an unlimited solve.
     const scalar phiC = law.law().coefficients().phiC;
     volScalarField dAlpha("dAlpha", alpha);
     const word lapScheme("laplacian(Kmigration,dAlpha)");
@@ -528,7 +531,7 @@ bool Foam::functionObjects::suspensionMigration::execute()
                 if (!last)
                 {
                     v = min(max(v, old - maxDeltaPhi_), old + maxDeltaPhi_);
-                    if (old > phiC && v < phiC)
+                    if (old > phiC + tolerance_ && v < phiC)
                     {
                         v = phiC + 0.1*(old - phiC);
                     }

@@ -45,8 +45,12 @@ Description
     solid volume is conserved to the linear solver's tolerance in every
     iterate. Intermediate iterates are limited cell by cell (maxDeltaPhi,
     and no jump from above phiC to below it, where PQS ~ x^(2/3) has an
-    unbounded slope); the last is not. Cells whose viscosity is capped at
-    nuMax count as at rest for P (NessSun::particlePressure).
+    unbounded slope, but from within the tolerance of it); the last is not.
+    dP/dphi is the larger of the backward and forward secants, so that a
+    Newton step does not overshoot the kinks of P(phi) (where the cap
+    begins, at the yield stress). Where the viscosity is capped at
+    nuMax, P is the law's at the stress the cap carries, rho nuMax gammaDot
+    (NessSun::lawState: at rest at or below the yield stress).
 
     Coupling: phi is the field the NessSun model reads (phiField); the
     viscosity follows it at the next correct(), phi is written with the case.

@@ -50,3 +50,22 @@ TEST(FlowCurve, RejectsNegativeStress) {
   const NessSunLaw law = makeLaw();
   EXPECT_THROW(shearRateForStress(law, 0.5, -1.0), std::invalid_argument);
 }
+
+TEST(FlowCurve, TheRootDoesNotDependOnTheGuess) {
+  // A guess near the root (a flow's rate) or decades away on either side,
+  // below and above phiC, just above the yield stress included
+  const NessSunLaw law = makeLaw();
+  for (double phi : {0.5, 0.6}) {
+    for (double gd : {1e-3, 10.0}) {
+      const double sigma = law.shearStress(phi, gd);
+      for (double guess : {gd, 1.1 * gd, 1e-20, 1e20, 1e-9 * gd, 1e9 * gd}) {
+        EXPECT_NEAR(shearRateForStress(law, phi, sigma, 1e-13, guess) / gd, 1.0, 1e-10)
+            << "phi=" << phi << " gammaDot=" << gd << " guess=" << guess;
+      }
+    }
+  }
+  const double tauY = law.yieldStress(0.6);
+  const double near = shearRateForStress(law, 0.6, 1.0001 * tauY);
+  EXPECT_GT(near, 0.0);
+  EXPECT_NEAR(shearRateForStress(law, 0.6, 1.0001 * tauY, 1e-13, 1e3) / near, 1.0, 1e-9);
+}

@@ -41,6 +41,11 @@ add_test(NAME tutorials.demShear.reproductionQuick COMMAND ${run} demShear/repro
 add_test(NAME tutorials.channelMigration.phi45 COMMAND ${run} channelMigration phi45 -cells 40 -iterations 4000 -tol-phi 5e-3 -tol-u 5e-3 -tol-mass 1e-12)
 add_test(NAME tutorials.channelMigration.phi55 COMMAND ${run} channelMigration phi55 -cells 40 -iterations 4000 -tol-phi 5e-3 -tol-u 1e-2 -tol-mass 1e-12)
 add_test(NAME tutorials.channelMigration.parallel COMMAND ${run} channelMigration phi55 -cells 40 -iterations 4000 -parallel -tol-phi 5e-3 -tol-u 1e-2 -tol-mass 1e-12)
+# The migration's Newton iterations on a fine mesh, where P(phi) has kinks
+# near phiC (the cap, the yield stress, PQS ~ x^(2/3)): 160 cells, the first
+# 1500 iterations (as the centre packs), at most 20 calls unconverged (7
+# measured; a forward secant alone for dP/dphi gave 596)
+add_test(NAME tutorials.channelMigration.newtonFineMesh COMMAND ${run} channelMigration phi45 -cells 160 -iterations 1500 -max-unconverged 20 -tol-mass 1e-12)
 # Migration in wide-gap Taylor-Couette, against the radial balance of the
 # particle stress (40 cells, 6000 iterations; tolerances from
 # tutorials/TaylorCouetteMigration's mesh table): lambda2 0.8 and 0.5 (the

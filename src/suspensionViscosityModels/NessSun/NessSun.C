@@ -12,6 +12,7 @@ License
 
 #include "NessSun.H"
 #include "NessSunSchema.hpp"
+#include "FlowCurve.hpp"
 #include "addToRunTimeSelectionTable.H"
 #include "surfaceFields.H"
 
@@ -174,7 +175,8 @@ void Foam::viscosityModels::NessSun::calcNu()
                         scalarField& P, scalarField& mu, scalarField& IV,
                         scalarField& II, scalarField& St, scalarField& reg)
         {
-            const scalar gHat = max(effectiveShearRate(gd)*t0, gammaDotHatFloor);
+            scalar gHat;
+            lawState(a, gd, gHat);
             const suspension::NessSunState s =
                 suspension::evaluateNessSun(c, a, gHat, etaHat);
             P[i] = s.PHat*stressScale;
@@ -259,6 +261,61 @@ Foam::viscosityModels::NessSun::NessSun
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::scalar Foam::viscosityModels::NessSun::stressAt
+(
+    const scalar a,
+    const scalar gd
+) const
+{
+    const scalar gHat = max(effectiveShearRate(gd)*law_.timeScale(), gammaDotHatFloor);
+    const scalar sigmaHat = suspension::evaluateNessSunStress
+    (
+        law_.coefficients(), a, gHat, law_.etaHat()
+    ).sigmaHat;
+    // rho min(nu, nuMax) gammaDot, with rho nu gammaDot = sigmaHat kn/d
+    return min(sigmaHat, nuMax_*gHat/law_.nuScale())*law_.stressScale();
+}
+
+
+Foam::scalar Foam::viscosityModels::NessSun::rateHatAtStress
+(
+    const scalar a,
+    const scalar tau,
+    const scalar gd
+) const
+{
+    const scalar t0 = law_.timeScale();
+    return max
+    (
+        suspension::shearRateForStress
+        (
+            law_, a, tau, 1e-11, effectiveShearRate(gd)
+        )*t0,
+        gammaDotHatFloor
+    );
+}
+
+
+suspension::NessSunState Foam::viscosityModels::NessSun::lawState
+(
+    const scalar a,
+    const scalar gd,
+    scalar& gHat
+) const
+{
+    const suspension::NessSunCoefficients& c = law_.coefficients();
+    gHat = max(effectiveShearRate(gd)*law_.timeScale(), gammaDotHatFloor);
+    const suspension::NessSunState s =
+        suspension::evaluateNessSunStress(c, a, gHat, law_.etaHat());
+    if (lawNu(s.sigmaHat, gHat) < nuMax_)
+    {
+        return s;
+    }
+    gHat = rateHatAtStress(a, stressAt(a, gd), gd);
+    return suspension::evaluateNessSunStress(c, a, gHat, law_.etaHat());
+}
+
+
 void Foam::viscosityModels::NessSun::particlePressure
 (
     volScalarField& P,
@@ -269,34 +326,35 @@ void Foam::viscosityModels::NessSun::particlePressure
 {
     const volScalarField& alpha = solidFraction();
     const suspension::NessSunCoefficients& c = law_.coefficients();
-    const scalar t0 = law_.timeScale();
-    const scalar etaHat = law_.etaHat();
     const scalar stressScale = law_.stressScale();
 
-    // A cell whose viscosity is capped at nuMax is a plug that the cap lets
-    // creep at tau/(rho nuMax): it is at rest for the law, and its pressure
-    // is the one at rest, P(phi, 0) (= PQS above phiC). Else the creep rate
-    // would add a soft pressure that depends on nuMax alone.
-    // The slope is the secant towards phi + h, with h at most half the
-    // distance to phiC so that it stays on phi's side: just above phiC,
-    // PQS ~ x^(2/3) is far steeper than a secant across phiC would say, and
-    // a Newton step on too small a slope overshoots.
+    // P along phi at the flow's rate: the law's state is lawState's (at the
+    // cap's stress where capped), decided again at phi -+ h, so that the
+    // slope is one of the function the caller's Newton iterations see. That
+    // function has kinks, where the cap begins (at fixed stress P rises far
+    // less steeply with phi than at fixed rate) and at the yield stress, and
+    // PQS ~ x^(2/3) above phiC is concave with an unbounded slope at phiC: a
+    // Newton step on the smaller slope of a kink overshoots to the other
+    // side and the iterations can cycle. So the slope is the larger of the
+    // backward and forward secants (an overestimate only damps the step),
+    // with h at most half the distance to phiC so that both stay on phi's
+    // side.
+    auto pressureHat = [&](const scalar a, const scalar gd)
+    {
+        scalar gHat;
+        return lawState(a, gd, gHat).PHat;
+    };
     auto eval = [&](const scalar a, const scalar gd, scalar& p, scalar& dp)
     {
-        scalar gHat = max(effectiveShearRate(gd)*t0, gammaDotHatFloor);
-        suspension::NessSunState s =
-            suspension::evaluateNessSunStress(c, a, gHat, etaHat);
-        if (lawNu(s.sigmaHat, gHat) >= nuMax_)
-        {
-            gHat = gammaDotHatFloor;
-            s = suspension::evaluateNessSunStress(c, a, gHat, etaHat);
-        }
+        const scalar pHat = pressureHat(a, gd);
         const scalar x = mag(a - c.phiC);
         const scalar h = x > 0 ? min(dPhi, 0.5*x) : dPhi;
-        const scalar up =
-            suspension::evaluateNessSunStress(c, a + h, gHat, etaHat).PHat;
-        p = s.PHat*stressScale;
-        dp = max((up - s.PHat)/h, scalar(0))*stressScale;
+        const scalar hb = min(h, 0.5*a);  // and stays at phi >= 0
+        const scalar forward = (pressureHat(a + h, gd) - pHat)/h;
+        const scalar backward =
+            hb > 0 ? (pHat - pressureHat(a - hb, gd))/hb : scalar(0);
+        p = pHat*stressScale;
+        dp = max(max(forward, backward), scalar(0))*stressScale;
     };
 
     scalarField& PI = P.primitiveFieldRef();

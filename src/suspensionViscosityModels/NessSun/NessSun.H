@@ -86,7 +86,7 @@ Usage
         alphaK       | weight of I_I^2 in K                     | no       | 0.3
         mu0, mu1, mu2 | coefficients of eq. 9                   | no       | 0.38 1.2 0.5
         muT1, muT2, KT0 | coefficients of the Trulsson law      | no       | 0.38 1.0 0.3
-        writeFields  | write particlePressure [Pa], stressRatio, viscousNumber, inertialNumber, Stokes, regime | no | false
+        writeFields  | write particlePressure [Pa], stressRatio, viscousNumber, inertialNumber, Stokes, regime (where nu is capped: at the stress rho nuMax gammaDot) | no | false
     \endtable
     and the common keywords of suspensionViscosityModel (phiField,
     shearRateMin, nuMax, nuRelax).
@@ -198,6 +198,36 @@ class NessSun
             return sigmaHat*law_.nuScale()/gHat;
         }
 
+        //- The shear stress the flow carries in a cell of solid fraction a
+        //  and strain rate gd [1/s]: rho min(nuLaw, nuMax) gammaDotEff [Pa]
+        scalar stressAt(const scalar a, const scalar gd) const;
+
+        //- The law's dimensionless rate at which it carries the stress tau
+        //  [Pa] at solid fraction a (the floor at or below the yield
+        //  stress: at rest), found from the rate gd [1/s] (the flow's)
+        scalar rateHatAtStress
+        (
+            const scalar a,
+            const scalar tau,
+            const scalar gd
+        ) const;
+
+        //- The law's state (evaluateNessSunStress) in a cell of solid
+        //  fraction a and strain rate gd [1/s], the one the written fields
+        //  are evaluated at, and its dimensionless rate gHat. Where the
+        //  law's viscosity is below nuMax: at the flow's rate,
+        //  effectiveShearRate(gd) t0. Where nu is capped, the cap lets a plug
+        //  creep at tau/(rho nuMax): that rate is the regularisation's, but
+        //  the stress tau = rho nuMax gd is the momentum balance's, so the
+        //  state is the law's at that stress (at rest at or below the yield
+        //  stress). So P does not depend on nuMax in a plug.
+        suspension::NessSunState lawState
+        (
+            const scalar a,
+            const scalar gd,
+            scalar& gHat
+        ) const;
+
 
 public:
 
@@ -236,13 +266,14 @@ public:
         }
 
         //- The particle pressure P [Pa] of the law at the current solid
-        //  fraction and strain rate (the one the viscosity uses, with
-        //  shearRateMin; zero where nu is capped at nuMax: a plug), in the
-        //  cells and on the boundary faces; and
-        //  dP/dphi at fixed strain rate [Pa], the secant over dPhi or half
-        //  the distance to phiC, whichever is smaller (the slope of PQS grows
-        //  without bound at phiC). sr: the strain rate, strainRate(), which
-        //  a caller evaluating P several times for one flow computes once.
+        //  fraction and strain rate (at lawState's rate: the flow's, or
+        //  where nu is capped at nuMax the law's rate at the cap's stress),
+        //  in the cells and on the boundary faces; and
+        //  dP/dphi at fixed sr [Pa] (so at fixed stress where capped), the
+        //  secant over dPhi or half the distance to phiC, whichever is
+        //  smaller (the slope of PQS grows without bound at phiC). sr: the
+        //  strain rate, strainRate(), which a caller evaluating P several
+        //  times for one flow computes once.
         void particlePressure
         (
             volScalarField& P,
