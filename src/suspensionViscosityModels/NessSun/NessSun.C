@@ -261,22 +261,6 @@ Foam::viscosityModels::NessSun::NessSun
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::viscosityModels::NessSun::stressAt
-(
-    const scalar a,
-    const scalar gd
-) const
-{
-    const scalar gHat = max(effectiveShearRate(gd)*law_.timeScale(), gammaDotHatFloor);
-    const scalar sigmaHat = suspension::evaluateNessSunStress
-    (
-        law_.coefficients(), a, gHat, law_.etaHat()
-    ).sigmaHat;
-    // rho min(nu, nuMax) gammaDot, with rho nu gammaDot = sigmaHat kn/d
-    return min(sigmaHat, nuMax_*gHat/law_.nuScale())*law_.stressScale();
-}
-
-
 Foam::scalar Foam::viscosityModels::NessSun::rateHatAtStress
 (
     const scalar a,
@@ -311,7 +295,11 @@ suspension::NessSunState Foam::viscosityModels::NessSun::lawState
     {
         return s;
     }
-    gHat = rateHatAtStress(a, stressAt(a, gd), gd);
+    // capped: the stress is the cap's, rho nuMax gd [Pa]
+    gHat = rateHatAtStress
+    (
+        a, nuMax_*gHat/law_.nuScale()*law_.stressScale(), gd
+    );
     return suspension::evaluateNessSunStress(c, a, gHat, law_.etaHat());
 }
 

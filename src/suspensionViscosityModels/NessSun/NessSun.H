@@ -198,10 +198,6 @@ class NessSun
             return sigmaHat*law_.nuScale()/gHat;
         }
 
-        //- The shear stress the flow carries in a cell of solid fraction a
-        //  and strain rate gd [1/s]: rho min(nuLaw, nuMax) gammaDotEff [Pa]
-        scalar stressAt(const scalar a, const scalar gd) const;
-
         //- The law's dimensionless rate at which it carries the stress tau
         //  [Pa] at solid fraction a (the floor at or below the yield
         //  stress: at rest), found from the rate gd [1/s] (the flow's)
