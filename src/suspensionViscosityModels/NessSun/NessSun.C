@@ -176,7 +176,8 @@ void Foam::viscosityModels::NessSun::calcNu()
                         scalarField& II, scalarField& St, scalarField& reg)
         {
             scalar gHat;
-            lawState(a, gd, gHat);
+            bool capped;
+            lawState(a, gd, gHat, capped);
             const suspension::NessSunState s =
                 suspension::evaluateNessSun(c, a, gHat, etaHat);
             P[i] = s.PHat*stressScale;
@@ -284,14 +285,16 @@ suspension::NessSunState Foam::viscosityModels::NessSun::lawState
 (
     const scalar a,
     const scalar gd,
-    scalar& gHat
+    scalar& gHat,
+    bool& capped
 ) const
 {
     const suspension::NessSunCoefficients& c = law_.coefficients();
     gHat = max(effectiveShearRate(gd)*law_.timeScale(), gammaDotHatFloor);
     const suspension::NessSunState s =
         suspension::evaluateNessSunStress(c, a, gHat, law_.etaHat());
-    if (lawNu(s.sigmaHat, gHat) < nuMax_)
+    capped = lawNu(s.sigmaHat, gHat) >= nuMax_;
+    if (!capped)
     {
         return s;
     }
@@ -317,32 +320,37 @@ void Foam::viscosityModels::NessSun::particlePressure
     const scalar stressScale = law_.stressScale();
 
     // P along phi at the flow's rate: the law's state is lawState's (at the
-    // cap's stress where capped), decided again at phi -+ h, so that the
-    // slope is one of the function the caller's Newton iterations see. That
-    // function has kinks, where the cap begins (at fixed stress P rises far
-    // less steeply with phi than at fixed rate) and at the yield stress, and
-    // PQS ~ x^(2/3) above phiC is concave with an unbounded slope at phiC: a
-    // Newton step on the smaller slope of a kink overshoots to the other
-    // side and the iterations can cycle. So the slope is the larger of the
-    // backward and forward secants (an overestimate only damps the step),
-    // with h at most half the distance to phiC so that both stay on phi's
-    // side.
-    auto pressureHat = [&](const scalar a, const scalar gd)
+    // cap's stress where capped), decided again at phi + h, so that the
+    // slope is one of the function the caller's Newton iterations see.
+    // Below phiC and below the cap that function is smooth, and the slope is
+    // the forward secant. It has kinks where the cap begins (at fixed
+    // stress P rises far less steeply with phi than at fixed rate) and at
+    // the yield stress, and PQS ~ x^(2/3) above phiC is concave with an
+    // unbounded slope at phiC: a Newton step on the smaller slope of a kink
+    // overshoots to the other side and the iterations can cycle. So in a
+    // cell capped at phi or phi + h, or above phiC, the slope is the larger
+    // of the backward and forward secants (an overestimate only damps the
+    // step). h is at most half the distance to phiC so that both stay on
+    // phi's side.
+    auto pressureHat = [&](const scalar a, const scalar gd, bool& capped)
     {
         scalar gHat;
-        return lawState(a, gd, gHat).PHat;
+        return lawState(a, gd, gHat, capped).PHat;
     };
     auto eval = [&](const scalar a, const scalar gd, scalar& p, scalar& dp)
     {
-        const scalar pHat = pressureHat(a, gd);
+        bool capped, cappedUp;
+        const scalar pHat = pressureHat(a, gd, capped);
         const scalar x = mag(a - c.phiC);
         const scalar h = x > 0 ? min(dPhi, 0.5*x) : dPhi;
+        scalar slope = (pressureHat(a + h, gd, cappedUp) - pHat)/h;
         const scalar hb = min(h, 0.5*a);  // and stays at phi >= 0
-        const scalar forward = (pressureHat(a + h, gd) - pHat)/h;
-        const scalar backward =
-            hb > 0 ? (pHat - pressureHat(a - hb, gd))/hb : scalar(0);
+        if ((capped || cappedUp || a >= c.phiC) && hb > 0)
+        {
+            slope = max(slope, (pHat - pressureHat(a - hb, gd, capped))/hb);
+        }
         p = pHat*stressScale;
-        dp = max(max(forward, backward), scalar(0))*stressScale;
+        dp = max(slope, scalar(0))*stressScale;
     };
 
     scalarField& PI = P.primitiveFieldRef();

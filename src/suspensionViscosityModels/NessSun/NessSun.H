@@ -216,12 +216,14 @@ class NessSun
         //  creep at tau/(rho nuMax): that rate is the regularisation's, but
         //  the stress tau = rho nuMax gd is the momentum balance's, so the
         //  state is the law's at that stress (at rest at or below the yield
-        //  stress). So P does not depend on nuMax in a plug.
+        //  stress). So P does not depend on nuMax in a plug. capped: whether
+        //  the cell is capped.
         suspension::NessSunState lawState
         (
             const scalar a,
             const scalar gd,
-            scalar& gHat
+            scalar& gHat,
+            bool& capped
         ) const;
 
 
@@ -266,8 +268,10 @@ public:
         //  where nu is capped at nuMax the law's rate at the cap's stress),
         //  in the cells and on the boundary faces; and
         //  dP/dphi at fixed sr [Pa] (so at fixed stress where capped), the
-        //  secant over dPhi or half the distance to phiC, whichever is
-        //  smaller (the slope of PQS grows without bound at phiC). sr: the
+        //  forward secant over dPhi or half the distance to phiC, whichever
+        //  is smaller (the slope of PQS grows without bound at phiC), or
+        //  where P(phi) has kinks (capped cells, above phiC) the larger of
+        //  the forward and backward secants. sr: the
         //  strain rate, strainRate(), which a caller evaluating P several
         //  times for one flow computes once.
         void particlePressure
