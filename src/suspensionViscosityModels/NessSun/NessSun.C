@@ -270,14 +270,25 @@ Foam::scalar Foam::viscosityModels::NessSun::rateHatAtStress
 ) const
 {
     const scalar t0 = law_.timeScale();
-    return max
-    (
-        suspension::shearRateForStress
+    scalar rate = 0;
+    try
+    {
+        rate = suspension::shearRateForStress
         (
             law_, a, tau, 1e-11, effectiveShearRate(gd)
-        )*t0,
-        gammaDotHatFloor
-    );
+        );
+    }
+    catch (const std::exception& e)
+    {
+        // only for a state that is no flow's any more (an infinite or NaN
+        // stress or rate: a diverged solution)
+        FatalErrorInFunction
+            << type() << ": no rate of the law carries the stress " << tau
+            << " Pa at " << solidFraction().name() << " = " << a
+            << " (strain rate " << gd << " 1/s): " << e.what() << nl
+            << "    the flow has diverged" << exit(FatalError);
+    }
+    return max(rate*t0, gammaDotHatFloor);
 }
 
 
