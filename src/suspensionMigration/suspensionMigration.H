@@ -46,9 +46,9 @@ Description
     iterate. Intermediate iterates are limited cell by cell (maxDeltaPhi,
     and no jump from above phiC to below it, where PQS ~ x^(2/3) has an
     unbounded slope, but from within the tolerance of it); the last is not.
-    dP/dphi is the larger of the backward and forward secants, so that a
-    Newton step does not overshoot the kinks of P(phi) (where the cap
-    begins, at the yield stress). Where the viscosity is capped at
+    Where P(phi) has kinks (capped cells: where the cap begins, at the
+    yield stress; above phiC) dP/dphi is the larger of the backward and
+    forward secants, so that a Newton step does not overshoot them. Where the viscosity is capped at
     nuMax, P is the law's at the stress the cap carries, rho nuMax gammaDot
     (NessSun::lawState: at rest at or below the yield stress).
 

@@ -177,9 +177,8 @@ void Foam::viscosityModels::NessSun::calcNu()
         {
             scalar gHat;
             bool capped;
-            lawState(a, gd, gHat, capped);
             const suspension::NessSunState s =
-                suspension::evaluateNessSun(c, a, gHat, etaHat);
+                lawState(a, gd, gHat, capped, true);
             P[i] = s.PHat*stressScale;
             mu[i] = s.mu;
             IV[i] = s.IV;
@@ -297,13 +296,15 @@ suspension::NessSunState Foam::viscosityModels::NessSun::lawState
     const scalar a,
     const scalar gd,
     scalar& gHat,
-    bool& capped
+    bool& capped,
+    const bool full
 ) const
 {
     const suspension::NessSunCoefficients& c = law_.coefficients();
+    const auto evaluate =
+        full ? suspension::evaluateNessSun : suspension::evaluateNessSunStress;
     gHat = max(effectiveShearRate(gd)*law_.timeScale(), gammaDotHatFloor);
-    const suspension::NessSunState s =
-        suspension::evaluateNessSunStress(c, a, gHat, law_.etaHat());
+    const suspension::NessSunState s = evaluate(c, a, gHat, law_.etaHat());
     capped = lawNu(s.sigmaHat, gHat) >= nuMax_;
     if (!capped)
     {
@@ -314,7 +315,7 @@ suspension::NessSunState Foam::viscosityModels::NessSun::lawState
     (
         a, nuMax_*gHat/law_.nuScale()*law_.stressScale(), gd
     );
-    return suspension::evaluateNessSunStress(c, a, gHat, law_.etaHat());
+    return evaluate(c, a, gHat, law_.etaHat());
 }
 
 
@@ -350,7 +351,7 @@ void Foam::viscosityModels::NessSun::particlePressure
     };
     auto eval = [&](const scalar a, const scalar gd, scalar& p, scalar& dp)
     {
-        bool capped, cappedUp;
+        bool capped, cappedUp, cappedDown;
         const scalar pHat = pressureHat(a, gd, capped);
         const scalar x = mag(a - c.phiC);
         const scalar h = x > 0 ? min(dPhi, 0.5*x) : dPhi;
@@ -358,7 +359,7 @@ void Foam::viscosityModels::NessSun::particlePressure
         const scalar hb = min(h, 0.5*a);  // and stays at phi >= 0
         if ((capped || cappedUp || a >= c.phiC) && hb > 0)
         {
-            slope = max(slope, (pHat - pressureHat(a - hb, gd, capped))/hb);
+            slope = max(slope, (pHat - pressureHat(a - hb, gd, cappedDown))/hb);
         }
         p = pHat*stressScale;
         dp = max(slope, scalar(0))*stressScale;

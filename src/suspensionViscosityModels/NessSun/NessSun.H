@@ -208,7 +208,8 @@ class NessSun
             const scalar gd
         ) const;
 
-        //- The law's state (evaluateNessSunStress) in a cell of solid
+        //- The law's state (evaluateNessSunStress, or with full the whole
+        //  state of evaluateNessSun) in a cell of solid
         //  fraction a and strain rate gd [1/s], the one the written fields
         //  are evaluated at, and its dimensionless rate gHat. Where the
         //  law's viscosity is below nuMax: at the flow's rate,
@@ -223,7 +224,8 @@ class NessSun
             const scalar a,
             const scalar gd,
             scalar& gHat,
-            bool& capped
+            bool& capped,
+            const bool full = false
         ) const;
 
 
