@@ -37,6 +37,9 @@ endif()
 # The suspensionMigration function object in OpenFOAM: bad inputs
 add_subdirectory(suspensionMigration)
 
+# The plugRelaxation fvOption: bad inputs
+add_subdirectory(plugRelaxation)
+
 # Tutorials (coarse, through their Allrun)
 add_subdirectory(tutorials)
 

@@ -4,6 +4,11 @@ set(run ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial)
 add_test(NAME tutorials.channel.viscous COMMAND ${run} channel viscous -cells 40 -tol-u 2e-3 -tol-tau 1e-6)
 add_test(NAME tutorials.channel.inertial COMMAND ${run} channel inertial -cells 40 -tol-u 2e-3 -tol-tau 1e-6)
 add_test(NAME tutorials.channel.plug COMMAND ${run} channel plug -cells 80 -tol-u 3e-2 -tol-tau 1e-4)
+# the plug with OpenFOAM's usual U relaxation: converged (the 5000-iteration
+# figures of the 0.99999 runs) in 400 iterations through plugRelaxation;
+# without it the plug hardly moves (velocity error 0.999 at 80 cells)
+add_test(NAME tutorials.channel.plugUsualRelaxation COMMAND ${run} channel plug -cells 80 -relax 0.9 -iterations 400 -tol-u 2e-2 -tol-tau 1e-4)
+add_test(NAME tutorials.channel.plugUsualRelaxationFine COMMAND ${run} channel plug -cells 160 -relax 0.7 -iterations 400 -tol-u 6e-3 -tol-tau 1e-4)
 add_test(NAME tutorials.channel.parallel COMMAND ${run} channel inertial -cells 40 -parallel -tol-u 2e-3 -tol-tau 1e-6)
 # pipe (axisymmetric wedge): the profile and the flow rate against the
 # semi-analytic pump curve (40 cells; tolerances from tutorials/pipe's mesh

@@ -1,0 +1,12 @@
+# The plugRelaxation fvOption's bad inputs: each stops the run at start-up
+# with a message naming the keyword or the setting and what is allowed.
+# (Its effect, the plug converging with U relaxed by 0.7-0.9, is checked by
+# tests/tutorials: tutorials.channel.plugUsualRelaxation*.)
+set(check ${CMAKE_CURRENT_SOURCE_DIR}/checkPlugRelaxation)
+function(bad_plug_relaxation name pattern)
+  add_test(NAME openfoam.plugRelaxation.badInput.${name} COMMAND ${check} --expect-fail ${pattern} ${ARGN})
+endfunction()
+bad_plug_relaxation(simpleNotSimplec "needs SIMPLEC: 'consistent' is off" consistent:no)
+bad_plug_relaxation(nuRelaxMaxZero "Entry 'nuRelaxMax' = 0 .*out of range" nuRelaxMax=0)
+bad_plug_relaxation(noViscosityField "there is no viscosity field 'nuX'" nu=nuX)
+bad_plug_relaxation(noNuFluid "no entry 'nuRelaxMax' .* no nuFluid" transport:Newtonian)
