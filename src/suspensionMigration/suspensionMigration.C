@@ -40,6 +40,9 @@ namespace functionObjects
 }
 
 
+Foam::HashTable<Foam::word> Foam::functionObjects::suspensionMigration::owners_;
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 const Foam::viscosityModels::NessSun&
@@ -59,13 +62,15 @@ Foam::functionObjects::suspensionMigration::model() const
             has = "transportModel "
                 + tp->getOrDefault<word>("transportModel", "(none)");
         }
-        FatalErrorInFunction
+        // an IOerror: functionObjectList turns a plain FatalError thrown
+        // while it constructs the object into a warning and runs on
+        FatalIOErrorInFunction(dict_)
             << type() << " " << name() << ": the case's viscosity model must"
             << " be NessSun (transportModel NessSun; in"
             << " constant/transportProperties): the migration takes d, rho,"
             << " nuFluid and the particle pressure from NessSunCoeffs." << nl
             << "    This case has " << has << "." << nl
-            << exit(FatalError);
+            << exit(FatalIOError);
     }
     return inst->model();
 }
@@ -114,6 +119,67 @@ void Foam::functionObjects::suspensionMigration::checkBelowPhiMax
 }
 
 
+void Foam::functionObjects::suspensionMigration::checkCase() const
+{
+    // One migration per solid fraction field and mesh: a second would move
+    // phi twice per step
+    const word key(mesh_.name() + "/" + phiFieldName_);
+    const auto iter = owners_.cfind(key);
+    if (iter.found() && iter.val() != name())
+    {
+        FatalIOErrorInFunction(dict_)
+            << type() << " " << name() << " moves phiField " << phiFieldName_
+            << ", which function object " << iter.val() << " moves already."
+            << nl << "    Allowed: one " << type() << " per solid fraction"
+            << " field (two would migrate it twice per step)" << nl
+            << exit(FatalIOError);
+    }
+    owners_.set(key, name());
+
+    // What the first call needs, at start-up rather than after timeStart:
+    // the scheme and the solver of the phi equation
+    const word divScheme("div(phi," + phiFieldName_ + ")");
+    mesh_.divScheme(divScheme);
+    mesh_.solverDict(phiFieldName_);
+
+    // The viscosity model, once the case has built it (the solvers build
+    // it before the function objects; a utility may not)
+    if (!mesh_.foundObject<IOdictionary>("transportProperties"))
+    {
+        return;
+    }
+    const viscosityModels::NessSun& law = model();
+    const word lawField(law.solidFractionField().name());
+    const std::string uniformSuffix(":phi");
+    const bool uniform =
+        lawField.size() > uniformSuffix.size()
+     && lawField.compare
+        (
+            lawField.size() - uniformSuffix.size(), uniformSuffix.size(),
+            uniformSuffix
+        ) == 0;
+    if (lawField != phiFieldName_ && uniform)
+    {
+        FatalIOErrorInFunction(dict_)
+            << type() << " " << name() << " moves the field " << phiFieldName_
+            << ", but the NessSun model takes a uniform solid fraction"
+            << " (keyword phi in NessSunCoeffs)." << nl
+            << "    Allowed: the solid fraction as a field: remove phi from"
+            << " NessSunCoeffs and give 0/" << phiFieldName_
+            << " (or name it with phiField in both)" << nl
+            << exit(FatalIOError);
+    }
+    if (lawField != phiFieldName_)
+    {
+        FatalIOErrorInFunction(dict_)
+            << type() << " " << name() << " moves phiField " << phiFieldName_
+            << " but the NessSun model reads " << lawField << nl
+            << "    Allowed: the same phiField in both" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::suspensionMigration::suspensionMigration
@@ -138,6 +204,19 @@ Foam::functionObjects::suspensionMigration::suspensionMigration
     solidVolume0_(-1)
 {
     read(dict);
+}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::functionObjects::suspensionMigration::~suspensionMigration()
+{
+    const word key(mesh_.name() + "/" + phiFieldName_);
+    const auto iter = owners_.cfind(key);
+    if (iter.found() && iter.val() == name())
+    {
+        owners_.erase(key);
+    }
 }
 
 
@@ -242,6 +321,8 @@ bool Foam::functionObjects::suspensionMigration::read(const dictionary& dict)
             )
         );
     }
+
+    checkCase();
 
     Info<< type() << " " << name() << ": phiField " << phiFieldName_
         << ", lambda2 " << lambda2_ << ", lambda3 " << lambda3_

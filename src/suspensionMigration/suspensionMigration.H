@@ -165,6 +165,10 @@ class suspensionMigration
         //- Solid volume at the first step [m3], for the log's drift
         scalar solidVolume0_;
 
+        //- Which function object moves each solid fraction field
+        //- (key: mesh/field), so that a second one is refused
+        static HashTable<word> owners_;
+
         //- Output fields (writeFields)
         autoPtr<volSymmTensorField> particleStress_;
         autoPtr<volVectorField> particleFlux_;
@@ -177,6 +181,11 @@ class suspensionMigration
 
         //- Stop, naming phiMax's entry, unless alpha lies below phiMax
         void checkBelowPhiMax(const volScalarField& alpha) const;
+
+        //- At start-up: refuse a second migration of the same field, a
+        //- missing div(phi,<phiField>) scheme or solver entry, a viscosity
+        //- model that is not NessSun or reads another (or a uniform) phi
+        void checkCase() const;
 
         //- A scalar keyword in [lo, hi] (open ends as said)
         scalar readBounded
@@ -206,7 +215,7 @@ public:
         );
 
 
-    virtual ~suspensionMigration() = default;
+    virtual ~suspensionMigration();
 
 
     // Member Functions

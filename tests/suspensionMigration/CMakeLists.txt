@@ -11,3 +11,11 @@ bad_migration(unknownHindrance "Unknown hindrance Stokes in" hindrance=Stokes)
 bad_migration(unknownKeyword "Unknown keyword 'lambda22' .*Allowed for suspensionMigration" lambda22=0.8)
 bad_migration(phiMaxBelowThePhi "phiMax 0.5 .* is not above the solid fraction alpha.particles = 0.55" phi:0.55 phiMax=0.5)
 bad_migration(notNessSun "This case has transportModel KriegerDougherty" transport:KriegerDougherty)
+# found at start-up, not at the first call: with timeStart beyond the run's
+# end the old code ran to the end without a word
+bad_migration(earlyNotNessSun "This case has transportModel KriegerDougherty" transport:KriegerDougherty timeStart=100000)
+bad_migration(earlyUniformPhi "the NessSun model takes a uniform solid fraction" coeff:phi=0.5 timeStart=100000)
+bad_migration(earlyNoScheme "div\\(phi,alpha.particles\\)" noScheme timeStart=100000)
+bad_migration(earlyNoSolver "alpha.particles" noSolver timeStart=100000)
+bad_migration(secondMigration "which function object migration moves already" second timeStart=100000)
+
