@@ -53,7 +53,7 @@ Foam::tmp<Foam::scalarField> Foam::fv::plugRelaxation::excessDiagonal() const
     const surfaceScalarField nuf(fvc::interpolate(nu));
     const surfaceScalarField& dc = mesh_.nonOrthDeltaCoeffs();
     const surfaceScalarField& magSf = mesh_.magSf();
-    const scalar nuB = nuRelaxMax_;
+    const scalar nuB = bound_;
 
     auto excess = [nuB](const scalar nuFace, const scalar area, const scalar d)
     {
@@ -118,9 +118,9 @@ void Foam::fv::plugRelaxation::addExcessBoundary
         forAll(fc, facei)
         {
             const scalar nuF = nup[facei];
-            if (nuF > nuRelaxMax_)
+            if (nuF > bound_)
             {
-                const scalar share = 1 - nuRelaxMax_/nuF;
+                const scalar share = 1 - bound_/nuF;
                 taken[fc[facei]] += share*
                 (
                     cmptMax(cmptMag(iC[facei]))/a - cmptMin(iC[facei])
@@ -131,29 +131,13 @@ void Foam::fv::plugRelaxation::addExcessBoundary
 }
 
 
-Foam::scalar Foam::fv::plugRelaxation::suspendingFluidViscosity() const
+Foam::scalar Foam::fv::plugRelaxation::seriesViscosity() const
 {
-    // transportProperties as singlePhaseTransportModel registers it: the
-    // suspension models' <transportModel>Coeffs hold nuFluid
-    const word tp("transportProperties");
-    if (mesh_.foundObject<IOdictionary>(tp))
-    {
-        const dictionary& dict = mesh_.lookupObject<IOdictionary>(tp);
-        const word model(dict.lookupOrDefault<word>("transportModel", word::null));
-        const dictionary* cPtr = dict.findDict(model + "Coeffs");
-        if (cPtr && cPtr->found("nuFluid"))
-        {
-            return cPtr->get<scalar>("nuFluid");
-        }
-    }
-    FatalIOErrorInFunction(coeffs_)
-        << "plugRelaxation " << name_ << ": no entry 'nuRelaxMax' in "
-        << coeffs_.name() << ", and no nuFluid of a suspension viscosity"
-        << " model in constant/transportProperties to take it from." << nl
-        << "    Give the viscosity [m2/s] above which a cell relaxes as if"
-        << " its viscosity were nuRelaxMax, e.g.  nuRelaxMax 1e-6;" << nl
-        << exit(FatalIOError);
-    return 0;
+    // V/sum(V_i/nu_i): the viscosity of the cells as layers in series under
+    // one stress, dominated by the sheared ones (a plug's cells add little)
+    const volScalarField& nu = mesh_.lookupObject<volScalarField>(nuName_);
+    const scalarField& V = mesh_.V().field();
+    return gSum(V)/gSum(V/nu.primitiveField());
 }
 
 
@@ -202,7 +186,9 @@ Foam::fv::plugRelaxation::plugRelaxation
 :
     option(name, modelType, dict, mesh),
     nuName_("nu"),
+    autoBound_(true),
     nuRelaxMax_(0),
+    bound_(0),
     nApplied_(0)
 {
     read(dict);
@@ -231,6 +217,8 @@ void Foam::fv::plugRelaxation::constrain
     {
         return;
     }
+
+    bound_ = autoBound_ ? autoFraction_*seriesViscosity() : nuRelaxMax_;
 
     // the share of relax()'s pseudo-inertia that the viscosity above
     // nuRelaxMax contributes, taken back from diagonal and source
@@ -272,8 +260,8 @@ void Foam::fv::plugRelaxation::constrain
             nCells += (taken[celli] > 0);
         }
         Info<< type() << " " << name_ << ": " << U.name() << " relaxed by "
-            << a << " with the pseudo-inertia of nu above " << nuRelaxMax_
-            << " m2/s taken back in "
+            << a << " with the pseudo-inertia of nu above " << bound_
+            << " m2/s" << (autoBound_ ? " (auto)" : "") << " taken back in "
             << returnReduce(nCells, sumOp<label>())
             << " cells" << endl;
     }
@@ -291,29 +279,44 @@ bool Foam::fv::plugRelaxation::read(const dictionary& dict)
     applied_.setSize(fieldNames_.size(), false);
     nuName_ = coeffs_.lookupOrDefault<word>("nu", "nu");
 
-    if (coeffs_.found("nuRelaxMax", keyType::LITERAL))
+    // nuRelaxMax: a viscosity [m2/s], or auto (the default)
+    autoBound_ = true;
+    const entry* ePtr = coeffs_.findEntry("nuRelaxMax", keyType::LITERAL);
+    if (ePtr)
     {
-        nuRelaxMax_ = coeffs_.get<scalar>("nuRelaxMax");
-        if (!(nuRelaxMax_ > 0))
+        ITstream& is = ePtr->stream();
+        const token t(is);
+        if (t.isNumber() && t.number() > 0 && is.eof())
         {
-            FatalIOErrorInFunction(coeffs_)
-                << "Entry 'nuRelaxMax' = " << nuRelaxMax_ << " in dictionary "
-                << coeffs_.name() << " is out of range." << nl
-                << "    Allowed: nuRelaxMax in (0, inf) [m2/s]" << nl
+            autoBound_ = false;
+            nuRelaxMax_ = t.number();
+        }
+        else if (!(t.isWord() && t.wordToken() == "auto" && is.eof()))
+        {
+            FatalIOErrorInFunction(is)
+                << "Entry 'nuRelaxMax' in dictionary " << coeffs_.name()
+                << " is not allowed: " << t << nl
+                << "    Allowed: nuRelaxMax <viscosity in (0, inf) [m2/s]>;"
+                << " or nuRelaxMax auto; (" << autoFraction_ << " times the"
+                << " cells' viscosity in series, the default)" << nl
                 << exit(FatalIOError);
         }
-    }
-    else
-    {
-        nuRelaxMax_ = suspendingFluidViscosity();
     }
 
     checkCoupling();
     checkViscosityField();
 
     Info<< "    " << type() << " " << name_ << ": the relaxation of "
-        << fieldNames_ << " adds no pseudo-inertia for viscosity above "
-        << nuRelaxMax_ << " m2/s" << endl;
+        << fieldNames_ << " adds no pseudo-inertia for viscosity above ";
+    if (autoBound_)
+    {
+        Info<< autoFraction_ << " times the cells' viscosity in series (auto)";
+    }
+    else
+    {
+        Info<< nuRelaxMax_ << " m2/s";
+    }
+    Info<< endl;
 
     return true;
 }

@@ -39,9 +39,18 @@ Description
         (1 - nuRelaxMax/nu_f);
     from the diagonal, and the same times U_old from the source, never
     below the unrelaxed diagonal. A cell then relaxes as if its viscosity
-    were at most nuRelaxMax (default: the suspending fluid's nuFluid, so the
-    relaxation factor means what it means for that Newtonian fluid). The
-    steady state is unchanged: the relaxation terms vanish when U = U_old.
+    were at most nuRelaxMax. The steady state is unchanged: the relaxation
+    terms vanish when U = U_old.
+
+    nuRelaxMax auto (the default) is 0.2 times the cells' viscosity in
+    series, V/sum(V_i/nu_i), each iteration: the viscosity of the sheared
+    material, which a plug hardly changes. In 2D and 3D flows the sheared
+    cells keep the relaxation SIMPLEC's pressure-velocity coupling needs
+    (on the laminar pitzDaily step at phi 0.60 a bound of 0.036 times it
+    oscillates at the outlet, 0.18 and 1 converge) while the plug loses
+    what froze it. A parallel 1D flow (channel, pipe) has no such coupling
+    and converges fastest with the fluid's viscosity (the tutorials give
+    nuRelaxMax 1e-6).
 
     Needs SIMPLEC (consistent yes): with SIMPLE's own coupling the
     pseudo-inertia taken back is what keeps the pressure-velocity iteration
@@ -58,14 +67,14 @@ Usage
     {
         type            plugRelaxation;
         libs            ("libplugRelaxation.so");
-        // nuRelaxMax   1e-6;   // [m2/s], default the model's nuFluid
+        // nuRelaxMax   auto;   // or a viscosity [m2/s]
     }
     \endverbatim
 
     \table
         Property    | Description                               | Required | Default
-        nuRelaxMax  | viscosity above which the relaxation's    | no       | nuFluid
-                    | pseudo-inertia is bounded [m2/s]          |          |
+        nuRelaxMax  | viscosity above which the relaxation's    | no       | auto
+                    | pseudo-inertia is bounded [m2/s], or auto |          |
         fields      | the momentum field                        | no       | (U)
         nu          | the kinematic viscosity field             | no       | nu
         active      | switch                                    | no       | true
@@ -103,8 +112,22 @@ class plugRelaxation
         //- Name of the kinematic viscosity field
         word nuName_;
 
+        //- nuRelaxMax auto: the bound follows the flow (seriesViscosity)
+        bool autoBound_;
+
         //- Viscosity above which the pseudo-inertia is bounded [m2/s]
+        //- (nuRelaxMax given as a number)
         scalar nuRelaxMax_;
+
+        //- The bound of the current call [m2/s]
+        scalar bound_;
+
+        //- auto: the bound as a fraction of seriesViscosity(). Measured on
+        //- the laminar backward-facing step of pitzDaily at phi 0.60
+        //- (src/plugRelaxation/README.md): 0.036 of it oscillates at the
+        //- outlet, 0.18 and 1 converge; parallel 1D flows allow any value
+        //- and converge fastest with the fluid's viscosity.
+        static constexpr scalar autoFraction_ = 0.2;
 
         //- Calls that changed the matrix (for the log's first report)
         label nApplied_;
@@ -128,9 +151,8 @@ class plugRelaxation
             scalarField& taken
         ) const;
 
-        //- nuFluid of the case's suspension viscosity model (the default of
-        //- nuRelaxMax); a FatalIOError when there is none
-        scalar suspendingFluidViscosity() const;
+        //- The cells' viscosity in series, V/sum(V_i/nu_i) [m2/s]
+        scalar seriesViscosity() const;
 
         //- Refuse SIMPLE/PIMPLE without consistent (SIMPLEC) where the
         //- fields are relaxed

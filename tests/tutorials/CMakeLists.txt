@@ -9,6 +9,13 @@ add_test(NAME tutorials.channel.plug COMMAND ${run} channel plug -cells 80 -tol-
 # without it the plug hardly moves (velocity error 0.999 at 80 cells)
 add_test(NAME tutorials.channel.plugUsualRelaxation COMMAND ${run} channel plug -cells 80 -relax 0.9 -iterations 400 -tol-u 2e-2 -tol-tau 1e-4)
 add_test(NAME tutorials.channel.plugUsualRelaxationFine COMMAND ${run} channel plug -cells 160 -relax 0.7 -iterations 400 -tol-u 6e-3 -tol-tau 1e-4)
+# the option in a 3D mesh (the square duct, 20 x 20 cells, a parallel flow:
+# nuRelaxMax 1e-6) and in 2D with an inlet and an outlet at its default,
+# auto (the pitzDaily step: about 450 iterations; with nuRelaxMax 1e-6 it
+# oscillates at the outlet and this test fails)
+add_test(NAME tutorials.channel.plugConvergenceDuct COMMAND ${run} channel/plugConvergence -case duct -cells 20 -numax 1 -relax 0.9 -iterations 400 -nuRelaxMax 1e-6 -expect-converged)
+add_test(NAME tutorials.channel.plugConvergenceStep COMMAND ${run} channel/plugConvergence -case step -numax 1 -relax 0.9 -iterations 700 -expect-converged)
+add_test(NAME tutorials.channel.plugUsualRelaxationParallel COMMAND ${run} channel plug -cells 80 -relax 0.9 -iterations 400 -parallel -tol-u 2e-2 -tol-tau 1e-4)
 add_test(NAME tutorials.channel.parallel COMMAND ${run} channel inertial -cells 40 -parallel -tol-u 2e-3 -tol-tau 1e-6)
 # pipe (axisymmetric wedge): the profile and the flow rate against the
 # semi-analytic pump curve (40 cells; tolerances from tutorials/pipe's mesh
@@ -78,5 +85,5 @@ add_test(NAME tutorials.TaylorCouetteMigration.parallel COMMAND ${run} TaylorCou
 
 # The decomposed runs take two cores each: ctest -j2 runs them alone, not
 # beside another (two mpirun jobs on two cores poll each other to a crawl)
-set_tests_properties(tutorials.channel.parallel tutorials.channelMigration.parallel tutorials.pipe.parallel
+set_tests_properties(tutorials.channel.parallel tutorials.channel.plugUsualRelaxationParallel tutorials.channelMigration.parallel tutorials.pipe.parallel
                      tutorials.TaylorCouetteMigration.parallel PROPERTIES PROCESSORS 2)
