@@ -180,6 +180,30 @@ void Foam::functionObjects::suspensionMigration::checkCase() const
 }
 
 
+void Foam::functionObjects::suspensionMigration::publishState
+(
+    const volScalarField& alpha
+) const
+{
+    // The state after this call is the state at this time. Function objects
+    // execute after the solver has written the time (and the last call comes
+    // after the last write): at a write time phi is written again, after the
+    // call. The viscosity written with it is the one computed before the
+    // call, which the next iteration or step solves with; a restarted run's
+    // model takes that one (suspensionViscosityModel::restoreWrittenNu), so
+    // that it continues exactly as the uninterrupted run.
+    if (time_.writeTime())
+    {
+        alpha.write();
+        if (writeFields_)
+        {
+            particleStress_().write();
+            particleFlux_().write();
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::suspensionMigration::suspensionMigration
@@ -731,6 +755,8 @@ bool Foam::functionObjects::suspensionMigration::execute()
         particleStress_.ref() = -P*A;
         particleFlux_.ref() = fvc::reconstruct(J);
     }
+
+    publishState(alpha);
     return true;
 }
 

@@ -187,6 +187,10 @@ class suspensionMigration
         //- model that is not NessSun or reads another (or a uniform) phi
         void checkCase() const;
 
+        //- After a call, at a write time: phi (and the output fields) are
+        //- written again, the state after the call
+        void publishState(const volScalarField& alpha) const;
+
         //- A scalar keyword in [lo, hi] (open ends as said)
         scalar readBounded
         (

@@ -19,3 +19,14 @@ bad_migration(earlyNoScheme "div\\(phi,alpha.particles\\)" noScheme timeStart=10
 bad_migration(earlyNoSolver "alpha.particles" noSolver timeStart=100000)
 bad_migration(secondMigration "which function object migration moves already" second timeStart=100000)
 
+
+# restarts continue exactly: phi written after each time's call (the last
+# call included) and the viscosity following it at once; a run stopped at 200
+# and continued ends where the uninterrupted run ends, to the written digits
+# (before: 7.6e-5 apart with simpleFoam)
+set(restart ${CMAKE_CURRENT_SOURCE_DIR}/checkRestart)
+add_test(NAME openfoam.migration.restart COMMAND ${restart})
+add_test(NAME openfoam.migration.restartFromTheStart COMMAND ${restart} -time-start 0)
+add_test(NAME openfoam.migration.restartPimpleFoam COMMAND ${restart} -solver pimpleFoam)
+add_test(NAME openfoam.migration.restartParallel COMMAND ${restart} -parallel)
+set_tests_properties(openfoam.migration.restartParallel PROPERTIES PROCESSORS 2)

@@ -240,6 +240,7 @@ Foam::viscosityModels::NessSun::NessSun
 {
     read(viscosityProperties);
     calcNu();
+    restoreWrittenNu();
     instance_.reset
     (
         new NessSunInstance

@@ -179,6 +179,7 @@ public:
         {
             read(viscosityProperties);
             calcNu();
+            restoreWrittenNu();
         }
 
 

@@ -429,6 +429,34 @@ Foam::viscosityModels::suspensionViscosityModel::suspensionViscosityModel
 {}
 
 
+void Foam::viscosityModels::suspensionViscosityModel::restoreWrittenNu()
+{
+    IOobject io
+    (
+        nu_.name(),
+        U_.time().timeName(),
+        U_.db(),
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (U_.time().timeIndex() != U_.time().startTimeIndex()
+     || !io.typeHeaderOk<volScalarField>(true))
+    {
+        return;
+    }
+    const volScalarField written(io, U_.mesh());
+    nu_.primitiveFieldRef() = written.primitiveField();
+    forAll(nu_.boundaryField(), patchi)
+    {
+        nu_.boundaryFieldRef()[patchi] == written.boundaryField()[patchi];
+    }
+    firstUpdate_ = false;
+    Info<< "    " << nu_.name() << " from " << io.objectPath()
+        << " (a restart: the viscosity the run wrote)" << endl;
+}
+
+
 // * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * * //
 
 bool Foam::viscosityModels::suspensionViscosityModel::read

@@ -214,6 +214,13 @@ protected:
         template<class NuLaw>
         void updateNu(const NuLaw& nuLaw, const bool rateDependent = true);
 
+        //- After the constructor's calcNu(): where the start time holds the
+        //- viscosity this model wrote (a restart), take it, so that the first
+        //- iteration or step solves with the viscosity the interrupted run
+        //- had (computed before the solid fraction was last moved, e.g. by
+        //- suspensionMigration), and relax the next update against it
+        void restoreWrittenNu();
+
         //- Read the model's own coefficients (called by read())
         virtual void readModelCoeffs() = 0;
 
