@@ -15,7 +15,6 @@ License
 #include "surfaceInterpolate.H"
 #include "volFields.H"
 #include "surfaceFields.H"
-#include "IOdictionary.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //

@@ -119,11 +119,17 @@ void Foam::functionObjects::suspensionMigration::checkBelowPhiMax
 }
 
 
+Foam::word Foam::functionObjects::suspensionMigration::ownerKey() const
+{
+    return mesh_.name() + "/" + phiFieldName_;
+}
+
+
 void Foam::functionObjects::suspensionMigration::checkCase() const
 {
     // One migration per solid fraction field and mesh: a second would move
     // phi twice per step
-    const word key(mesh_.name() + "/" + phiFieldName_);
+    const word key(ownerKey());
     const auto iter = owners_.cfind(key);
     if (iter.found() && iter.val() != name())
     {
@@ -148,17 +154,16 @@ void Foam::functionObjects::suspensionMigration::checkCase() const
     {
         return;
     }
-    const viscosityModels::NessSun& law = model();
-    const word lawField(law.solidFractionField().name());
-    const std::string uniformSuffix(":phi");
-    const bool uniform =
-        lawField.size() > uniformSuffix.size()
-     && lawField.compare
-        (
-            lawField.size() - uniformSuffix.size(), uniformSuffix.size(),
-            uniformSuffix
-        ) == 0;
-    if (lawField != phiFieldName_ && uniform)
+    checkSameField(model());
+}
+
+
+void Foam::functionObjects::suspensionMigration::checkSameField
+(
+    const viscosityModels::NessSun& law
+) const
+{
+    if (law.uniformSolidFraction())
     {
         FatalIOErrorInFunction(dict_)
             << type() << " " << name() << " moves the field " << phiFieldName_
@@ -169,6 +174,7 @@ void Foam::functionObjects::suspensionMigration::checkCase() const
             << " (or name it with phiField in both)" << nl
             << exit(FatalIOError);
     }
+    const word& lawField = law.solidFractionField().name();
     if (lawField != phiFieldName_)
     {
         FatalIOErrorInFunction(dict_)
@@ -235,7 +241,7 @@ Foam::functionObjects::suspensionMigration::suspensionMigration
 
 Foam::functionObjects::suspensionMigration::~suspensionMigration()
 {
-    const word key(mesh_.name() + "/" + phiFieldName_);
+    const word key(ownerKey());
     const auto iter = owners_.cfind(key);
     if (iter.found() && iter.val() == name())
     {
@@ -359,14 +365,7 @@ bool Foam::functionObjects::suspensionMigration::read(const dictionary& dict)
 bool Foam::functionObjects::suspensionMigration::execute()
 {
     const viscosityModels::NessSun& law = model();
-    if (law.solidFractionField().name() != phiFieldName_)
-    {
-        FatalErrorInFunction
-            << type() << " " << name() << " moves phiField " << phiFieldName_
-            << " but the NessSun model reads "
-            << law.solidFractionField().name()
-            << ": give both the same phiField" << exit(FatalError);
-    }
+    checkSameField(law);
     volScalarField& alpha = lookupObjectRef<volScalarField>(phiFieldName_);
     const volVectorField& U = lookupObject<volVectorField>("U");
 

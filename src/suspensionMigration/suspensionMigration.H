@@ -187,6 +187,13 @@ class suspensionMigration
         //- model that is not NessSun or reads another (or a uniform) phi
         void checkCase() const;
 
+        //- A FatalIOError unless the model reads this object's phiField as
+        //- a field (not a uniform phi); at start-up and at every call
+        void checkSameField(const viscosityModels::NessSun& law) const;
+
+        //- The key of owners_: mesh/phiField
+        word ownerKey() const;
+
         //- After a call, at a write time: phi (and the output fields) are
         //- written again, the state after the call
         void publishState(const volScalarField& alpha) const;

@@ -259,6 +259,13 @@ public:
 
     // Member Functions
 
+        //- True if the case gives a uniform solid fraction (keyword phi)
+        //- instead of a field
+        bool uniformSolidFraction() const
+        {
+            return uniformPhi_.valid();
+        }
+
         //- The strain rate of the last correct() [1/s]
         const volScalarField& lastStrainRate() const
         {
