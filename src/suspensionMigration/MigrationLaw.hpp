@@ -35,6 +35,34 @@ inline double hindrance(Hindrance h, double phi, double n, double phiMax) noexce
   return h == Hindrance::RichardsonZaki ? open : std::max(0.0, 1.0 - phi / phiMax) * open;
 }
 
+/// The migration's particle pressure is the law's P times s(phi), which
+/// takes it to zero with phi: the Ness & Sun P is fitted at phi 0.47-0.65
+/// and its hard branch, a (phiC - phi)^-2 divergence, is not zero at phi = 0
+/// (a clear fluid would push out solid it does not hold). The normal
+/// stresses of a dilute suspension come from pair interactions and go as
+/// phi^2 (the Morris & Boulay 1999 normal viscosity, K phi^2 (1 -
+/// phi/phim)^-2, has the same divergence), so below phiDilute the factor is
+/// the smooth step s = t^2 (3 - 2t), t = phi/phiDilute: s ~ 3 t^2 at low phi,
+/// s = 1 with zero slope at phiDilute, and exactly 1 above it (the law as
+/// fitted). phiDilute = 0: the law's P at every phi.
+struct DiluteFactor {
+  double value = 1.0;  ///< s(phi)
+  double slope = 0.0;  ///< ds/dphi
+};
+
+inline DiluteFactor dilutePressureFactor(double phi, double phiDilute) noexcept {
+  DiluteFactor s;
+  if (!(phi < phiDilute)) return s;
+  if (!(phi > 0.0)) {
+    s.value = 0.0;
+    return s;
+  }
+  const double t = phi / phiDilute;
+  s.value = t * t * (3.0 - 2.0 * t);
+  s.slope = 6.0 * t * (1.0 - t) / phiDilute;
+  return s;
+}
+
 /// The local shear frame of a velocity gradient
 struct ShearFrame {
   Vec flow{{1, 0, 0}}, gradient{{0, 1, 0}}, vorticity{{0, 0, 1}};

@@ -154,7 +154,19 @@ void Foam::functionObjects::suspensionMigration::checkCase() const
     {
         return;
     }
-    checkSameField(model());
+    const viscosityModels::NessSun& law = model();
+    checkSameField(law);
+    const scalar phiC = law.law().coefficients().phiC;
+    if (!(phiDilute_ < phiC))
+    {
+        const entry* e = dict_.findEntry("phiDilute", keyType::LITERAL);
+        FatalIOErrorInFunction(e ? e->stream() : dict_)
+            << "phiDilute " << phiDilute_ << " in " << dict_.name()
+            << " is not below the law's phiC = " << phiC << nl
+            << "    Allowed: 0 <= phiDilute < phiC (default 0.25; below it the"
+            << " migration's particle pressure goes to zero with phi)" << nl
+            << exit(FatalIOError);
+    }
 }
 
 
@@ -231,7 +243,10 @@ Foam::functionObjects::suspensionMigration::suspensionMigration
     tolerance_(1e-9),
     maxDeltaPhi_(0.02),
     deltaT_(0),
-    solidVolume0_(-1)
+    phiDilute_(0.25),
+    solidVolume0_(-1),
+    netInflow_(0),
+    throughput_(0)
 {
     read(dict);
 }
@@ -261,7 +276,7 @@ bool Foam::functionObjects::suspensionMigration::read(const dictionary& dict)
     ({
         "phiField", "lambda2", "lambda3", "hindrance", "hindranceExponent",
         "phiMax", "writeFields", "nCorrectors", "tolerance", "maxDeltaPhi",
-        "deltaT"
+        "deltaT", "phiDilute"
     });
     static const wordList common
     ({
@@ -294,6 +309,7 @@ bool Foam::functionObjects::suspensionMigration::read(const dictionary& dict)
     tolerance_ = readBounded(dict, "tolerance", 1e-9, 0, 1, true, false);
     maxDeltaPhi_ = readBounded(dict, "maxDeltaPhi", 0.02, 0, 1, true, false);
     deltaT_ = readBounded(dict, "deltaT", 0, 0, VGREAT, false, false);
+    phiDilute_ = readBounded(dict, "phiDilute", 0.25, 0, 1, false, true);
 
     const word h(dict.getOrDefault<word>("hindrance", "RichardsonZaki"));
     if (h == "RichardsonZaki")
@@ -357,7 +373,7 @@ bool Foam::functionObjects::suspensionMigration::read(const dictionary& dict)
     Info<< type() << " " << name() << ": phiField " << phiFieldName_
         << ", lambda2 " << lambda2_ << ", lambda3 " << lambda3_
         << ", hindrance " << h << " (n " << hindranceExponent_ << ")"
-        << ", phiMax " << phiMax_ << endl;
+        << ", phiMax " << phiMax_ << ", phiDilute " << phiDilute_ << endl;
     return true;
 }
 
@@ -373,6 +389,8 @@ bool Foam::functionObjects::suspensionMigration::execute()
     {
         checkBelowPhiMax(alpha);
         solidVolume0_ = gSum(alpha.primitiveField()*mesh_.V().field());
+        netInflow_ = 0;
+        throughput_ = 0;
     }
 
     auto scratch = [&](const word& n)
@@ -500,9 +518,37 @@ bool Foam::functionObjects::suspensionMigration::execute()
     // The migration flux j_f [m3/s] at the current alpha (the strain rate of
     // the flow just solved), and K_f = M_f n.A_f.n of its normal part
     // -K_f snGrad(P) |S_f|
+    // The migration's pressure: the law's, taken to zero with phi below
+    // phiDilute (MigrationLaw.hpp), and its slope by the product rule
+    auto toDilute = [&](const scalar phi, scalar& p, scalar& dp)
+    {
+        const suspension::DiluteFactor d =
+            suspension::dilutePressureFactor(phi, phiDilute_);
+        dp = d.value*dp + d.slope*p;
+        p *= d.value;
+    };
+    auto migrationPressure = [&](const scalar phi, const scalar gd)
+    {
+        return suspension::dilutePressureFactor(phi, phiDilute_).value
+            *law.particlePressure(phi, gd);
+    };
     auto fluxes = [&]()
     {
         law.particlePressure(P, dPdPhi, strainRate);
+        forAll(P, celli)
+        {
+            toDilute(alpha[celli], P[celli], dPdPhi[celli]);
+        }
+        forAll(P.boundaryField(), patchi)
+        {
+            const fvPatchScalarField& ap = alpha.boundaryField()[patchi];
+            fvPatchScalarField& Pp = P.boundaryFieldRef()[patchi];
+            fvPatchScalarField& dPp = dPdPhi.boundaryFieldRef()[patchi];
+            forAll(ap, facei)
+            {
+                toDilute(ap[facei], Pp[facei], dPp[facei]);
+            }
+        }
         P.correctBoundaryConditions();
         dPdPhi.correctBoundaryConditions();
         forAll(f, celli)
@@ -568,6 +614,12 @@ bool Foam::functionObjects::suspensionMigration::execute()
     // One implicit Euler step of dt from the current alpha; returns the last
     // Newton change
     label iter = 0;
+    // A clear cell (P = P' = 0: no flux leaves it) can end a call a little
+    // below zero: by the linear solver's round-off, or by what Newton has
+    // not converged (below tolerance; with tolerance 1e-9, -1e-12 where a
+    // front fills a clear channel). Within the call's tolerance it is zero.
+    const scalar roundOff = tolerance_;
+    label roundedOff = 0;
     auto eulerStep = [&](const scalar dt)
     {
         const dimensionedScalar rDeltaT("rDeltaT", dimless/dimTime, 1.0/dt);
@@ -623,6 +675,20 @@ bool Foam::functionObjects::suspensionMigration::execute()
               - fvc::div(F, alphaK, divScheme)
               - fvc::div(J)
             );
+            // The change of a boundary value is the linear part of alpha's
+            // condition on it (fixedValue: none, zeroGradient: the cell's,
+            // inletOutlet and mixed: the cell's times 1 - valueFraction):
+            // dAlpha carries alpha's conditions, whose constant parts (an
+            // inlet's phi) the residual holds already, so they are taken
+            // out of the Jacobian; else each iteration would add an inflow
+            // of solid once more. Coupled patches keep their neighbours.
+            forAll(mesh_.boundary(), patchi)
+            {
+                if (!mesh_.boundary()[patchi].coupled())
+                {
+                    eqn.boundaryCoeffs()[patchi] = Zero;
+                }
+            }
             eqn.solve(mesh_.solverDict(phiFieldName_));
 
             change = gMax(mag(dAlpha.primitiveField())());
@@ -643,6 +709,7 @@ bool Foam::functionObjects::suspensionMigration::execute()
             scalarField& aI = alpha.primitiveFieldRef();
             const bool last = change <= tolerance_ || iter == nCorrectors_;
             label pLimited = 0;
+            roundedOff = 0;
             forAll(aI, celli)
             {
                 const scalar old = alphaK[celli];
@@ -654,6 +721,12 @@ bool Foam::functionObjects::suspensionMigration::execute()
                     {
                         v = phiC + 0.1*(old - phiC);
                     }
+                    // nor below zero (the Newton model's P + P' dPhi of a
+                    // pressure ~ phi^2 goes negative before phi does)
+                    if (v < 0)
+                    {
+                        v = 0.5*old;
+                    }
                     // the step in P: where the law's P at the new phi has
                     // gone more than twice as far as the Newton model's
                     // P + P' dPhi (a kink or the steep PQS just above phiC
@@ -663,7 +736,7 @@ bool Foam::functionObjects::suspensionMigration::execute()
                     const scalar p0 = P[celli];
                     const scalar target = p0 + dPdPhi[celli]*(v - old);
                     const scalar pv =
-                        law.particlePressure(v, strainRate[celli]);
+                        migrationPressure(v, strainRate[celli]);
                     if
                     (
                         (pv - p0)*(target - p0) > 0
@@ -675,13 +748,20 @@ bool Foam::functionObjects::suspensionMigration::execute()
                         {
                             const scalar mid = 0.5*(lo + hi);
                             const scalar pm =
-                                law.particlePressure(mid, strainRate[celli]);
+                                migrationPressure(mid, strainRate[celli]);
                             ((pm - target)*(target - p0) < 0 ? lo : hi) = mid;
                             if (mag(hi - lo) < 1e-3*tolerance_) break;
                         }
                         v = hi;
                         ++pLimited;
                     }
+                }
+                else if (v < 0 && v >= -roundOff)
+                {
+                    // zero within the call's tolerance (above); the
+                    // volume is in the call's balance
+                    v = 0;
+                    ++roundedOff;
                 }
                 aI[celli] = v;
             }
@@ -702,12 +782,32 @@ bool Foam::functionObjects::suspensionMigration::execute()
     // Where Newton does not converge in nCorrectors (a cell crossing phiC,
     // a jump of the flow), the step is redone as 2, 4, ... 16 steps; every
     // piece conserves the solid volume
+    // The solid a step of dt carries through the open boundaries, in and
+    // out [m3]: the convective flux of the boundary value at the step's end
+    // (implicit Euler), as the residual holds it
+    auto throughBoundaries = [&](const scalar dt, scalar& in, scalar& out)
+    {
+        forAll(mesh_.boundary(), patchi)
+        {
+            if (mesh_.boundary()[patchi].coupled()) continue;
+            const scalarField& Fp = F.boundaryField()[patchi];
+            const scalarField& ap = alpha.boundaryField()[patchi];
+            forAll(Fp, facei)
+            {
+                const scalar q = dt*Fp[facei]*ap[facei];
+                (q > 0 ? out : in) += mag(q);
+            }
+        }
+    };
     const scalar dtCall = deltaT_ > 0 ? deltaT_ : time_.deltaTValue();
     const volScalarField alphaStart("alphaStart", alpha);
+    const scalar solidStart = gSum(alpha.primitiveField()*mesh_.V().field());
     label pieces = 1;
     scalar change = GREAT;
+    scalar solidIn = 0, solidOut = 0;
     for (;;)
     {
+        solidIn = solidOut = 0;
         for (label k = 0; k < pieces; ++k)
         {
             change = eulerStep(dtCall/pieces);
@@ -715,6 +815,7 @@ bool Foam::functionObjects::suspensionMigration::execute()
             {
                 break;
             }
+            throughBoundaries(dtCall/pieces, solidIn, solidOut);
         }
         if (change <= tolerance_ || pieces >= 16)
         {
@@ -728,12 +829,35 @@ bool Foam::functionObjects::suspensionMigration::execute()
     const scalar lo = gMin(alpha.primitiveField());
     const scalar hi = gMax(alpha.primitiveField());
     const scalar solid = gSum(alpha.primitiveField()*mesh_.V().field());
+    reduce(solidIn, sumOp<scalar>());
+    reduce(solidOut, sumOp<scalar>());
+    netInflow_ += solidIn - solidOut;
+    throughput_ += solidIn + solidOut;
+    // the balance d/dt(solid) - (in - out): of this call relative to what
+    // crossed the boundaries (or to the solid volume in a closed case), and
+    // since the first call relative to the solid volume then (or to all that
+    // has crossed since, if larger)
+    const scalar balance = solid - solidStart - (solidIn - solidOut);
+    const scalar drift = solid - solidVolume0_ - netInflow_;
     Log << type() << " " << name() << ": " << iter << " iterations"
         << (pieces > 1 ? " in the last of " + std::to_string(pieces) + " steps" : std::string()).c_str()
         << " (last"
         << " change " << change << "), " << phiFieldName_ << " min " << lo
-        << " max " << hi << ", solid volume " << solid << " m3 (drift "
-        << (solid - solidVolume0_)/max(solidVolume0_, VSMALL) << ")" << endl;
+        << " max " << hi << ", solid volume " << solid << " m3";
+    if (throughput_ > 0)
+    {
+        Log << ", in " << solidIn << " out " << solidOut << " m3 (balance "
+            << balance/max(solidIn + solidOut, VSMALL) << ")";
+    }
+    Log << " (drift "
+        << drift/max(max(solidVolume0_, throughput_), VSMALL) << ")";
+    reduce(roundedOff, sumOp<label>());
+    if (roundedOff > 0)
+    {
+        Log << "; " << roundedOff << " clear cells at -" << roundOff
+            << " (the tolerance) or less below zero set to 0";
+    }
+    Log << endl;
     if (change > tolerance_)
     {
         WarningInFunction

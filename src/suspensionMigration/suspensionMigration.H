@@ -24,7 +24,9 @@ Description
     \endverbatim
 
     P(phi, gammaDot) is the law's own (NessSun::particlePressure), so the
-    SBM needs no normal-stress fit of its own. The flow, gradient and
+    SBM needs no normal-stress fit of its own; below phiDilute (0.25) it is
+    taken smoothly to zero with phi, as phi^2 (MigrationLaw.hpp), so that a
+    clear fluid holds no particle stress and phi stays non-negative. The flow, gradient and
     vorticity directions e_f, e_g, e_v come from the velocity gradient
     (MigrationLaw.hpp): its best rank-one part; where the flow is not a shear
     (zero gradient, pure extension) Q is isotropic.
@@ -88,6 +90,7 @@ Usage
             // deltaT       0;      // [s] per call; 0: the solver's (set it
             //                      // for simpleFoam)
             // nCorrectors 20; tolerance 1e-9; maxDeltaPhi 0.02;  // Newton
+            // phiDilute    0.25;   // P -> 0 with phi below it (0: the law's)
         }
     }
     \endverbatim
@@ -110,6 +113,7 @@ Usage
         nCorrectors | Newton iterations per call, >= 1                 | 20
         tolerance   | Newton stops when max |dAlpha| is below it       | 1e-9
         maxDeltaPhi | largest change of an intermediate iterate        | 0.02
+        phiDilute   | below it P goes to zero with phi, [0, phiC)      | 0.25
     \endtable
     The material (d, rho, nuFluid) and the law come from the case's
     NessSunCoeffs: the run stops if transportModel is not NessSun.
@@ -158,12 +162,19 @@ class suspensionMigration
         //- Migration time per call [s] (0: the solver's deltaT); for a
         //  steady solver (simpleFoam), whose iterations are not time
         scalar deltaT_;
+        //- Below it the migration's P goes to zero with phi (MigrationLaw.hpp)
+        scalar phiDilute_;
 
         //- The dictionary as read, for messages that name its entries
         dictionary dict_;
 
         //- Solid volume at the first step [m3], for the log's drift
         scalar solidVolume0_;
+
+        //- Solid in minus out through the open boundaries since the first
+        //- step, and in plus out [m3]
+        scalar netInflow_;
+        scalar throughput_;
 
         //- Which function object moves each solid fraction field
         //- (key: mesh/field), so that a second one is refused

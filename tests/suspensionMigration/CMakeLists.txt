@@ -30,3 +30,20 @@ add_test(NAME openfoam.migration.restartFromTheStart COMMAND ${restart} -time-st
 add_test(NAME openfoam.migration.restartPimpleFoam COMMAND ${restart} -solver pimpleFoam)
 add_test(NAME openfoam.migration.restartParallel COMMAND ${restart} -parallel)
 set_tests_properties(openfoam.migration.restartParallel PROPERTIES PROCESSORS 2)
+bad_migration(phiDiluteAbovePhiC "phiDilute 0.6 .* is not below the law's phiC" phiDilute=0.6)
+
+
+# open boundaries and clear fluid (checkOpenChannel: a developing 2D channel,
+# measured by OpenFOAM's own volFieldValue and surfaceFieldValue): every
+# call changes the solid volume by dt (in - out), and phi never goes below 0.
+# Before: a fixedValue or inletOutlet inlet added half the throughput again
+# per call (5.3e-1 of it; mixed 2.5e-1), and a clear layer went to -4e-3.
+set(open ${CMAKE_CURRENT_SOURCE_DIR}/checkOpenChannel)
+add_test(NAME openfoam.migration.inletFixedValue COMMAND ${open} -inlet fixedValue)
+add_test(NAME openfoam.migration.inletOutlet COMMAND ${open} -inlet inletOutlet -outlet inletOutlet)
+add_test(NAME openfoam.migration.inletMixed COMMAND ${open} -inlet mixed -solver pimpleFoam -dt 1)
+add_test(NAME openfoam.migration.inletZeroGradient COMMAND ${open} -inlet zeroGradient -bounded)
+add_test(NAME openfoam.migration.clearWallLayer COMMAND ${open} -clear-wall 0.2 -dt 0.2 -cells 16 24)
+add_test(NAME openfoam.migration.clearWallLayerLongSteps COMMAND ${open} -clear-wall 0.2 -dt 20 -U0 2.5e-5)
+add_test(NAME openfoam.migration.clearInflow COMMAND ${open} -phi-in 0 -clear-wall 0.1)
+add_test(NAME openfoam.migration.fillingClearChannel COMMAND ${open} -phi 0 -phi-in 0.5 -solver pimpleFoam -dt 1)

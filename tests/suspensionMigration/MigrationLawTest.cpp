@@ -119,3 +119,30 @@ TEST(MigrationLaw, HindranceFunctions) {
   EXPECT_EQ(hindrance(Hindrance::MorrisBoulay, 0.64, 5.1, 0.64), 0.0);
   EXPECT_EQ(hindrance(Hindrance::RichardsonZaki, 0.0, 5.1, 0.64), 1.0);
 }
+
+// The dilute limit of the migration's pressure factor, against the smooth
+// step t^2 (3 - 2t) evaluated by hand: zero at and below phi = 0, 3 t^2
+// near zero (P ~ phi^2), exactly 1 with zero slope at and above phiDilute,
+// and 1 everywhere for phiDilute = 0 (the law's P).
+TEST(MigrationLaw, DilutePressureFactor) {
+  const double pd = 0.25;
+  EXPECT_EQ(dilutePressureFactor(0.0, pd).value, 0.0);
+  EXPECT_EQ(dilutePressureFactor(-0.1, pd).value, 0.0);
+  EXPECT_EQ(dilutePressureFactor(0.0, pd).slope, 0.0);
+  // t = 0.5: 0.25 * 2 = 0.5, slope 6 * 0.5 * 0.5 / 0.25 = 6
+  EXPECT_DOUBLE_EQ(dilutePressureFactor(0.125, pd).value, 0.5);
+  EXPECT_DOUBLE_EQ(dilutePressureFactor(0.125, pd).slope, 6.0);
+  // t = 0.2: 0.04 * 2.6 = 0.104, slope 6 * 0.2 * 0.8 / 0.25 = 3.84
+  EXPECT_DOUBLE_EQ(dilutePressureFactor(0.05, pd).value, 0.104);
+  EXPECT_DOUBLE_EQ(dilutePressureFactor(0.05, pd).slope, 3.84);
+  // phi^2 at low phi: the factor over 3 t^2 tends to 1
+  EXPECT_NEAR(dilutePressureFactor(1e-6, pd).value / (3.0 * 1.6e-11), 1.0, 1e-5);
+  for (double phi : {0.25, 0.3, 0.45, 0.6}) {
+    EXPECT_EQ(dilutePressureFactor(phi, pd).value, 1.0) << phi;
+    EXPECT_EQ(dilutePressureFactor(phi, pd).slope, 0.0) << phi;
+  }
+  // continuous at phiDilute from below, the slope too
+  EXPECT_NEAR(dilutePressureFactor(pd * (1 - 1e-9), pd).value, 1.0, 1e-12);
+  EXPECT_NEAR(dilutePressureFactor(pd * (1 - 1e-9), pd).slope, 0.0, 1e-6);
+  for (double phi : {0.0, 0.1, 0.5}) EXPECT_EQ(dilutePressureFactor(phi, 0.0).value, 1.0) << phi;
+}
