@@ -375,6 +375,32 @@ void Simulation::writeResults() const {
   j["sigmaXYHat_antisymmetric"] =
       me(series([&](const Sample& s) { return 0.5 * (rxFy(s.stress.total()) - ryFx(s.stress.total())); }));
   j["PHat"] = {{"total", me(pT)}, {"contact", me(pC)}, {"fluid", me(pF)}, {"kinetic", me(pK)}};
+  // Normal stresses. sigma is the particles' stress (tension positive; x the
+  // flow, y the gradient, z the vorticity direction), and it is the whole
+  // stress of this DEM: the fluid acts only through the pair lubrication,
+  // which is in it, so it is the particle stress Sigma_p of the suspension
+  // balance model. N1 = sigma_xx - sigma_yy, N2 = sigma_yy - sigma_zz, by
+  // part; lambda2 = sigma_yy/sigma_xx and lambda3 = sigma_zz/sigma_xx (Sigma_p
+  // = -(3P/(1 + lambda2 + lambda3)) diag(1, lambda2, lambda3) in that frame),
+  // of the total and of each part, each a ratio of means with the error of
+  // the linearised ratio (the block error of sigma_kk - lambda sigma_xx over
+  // |mean sigma_xx|, which keeps the two series' correlation).
+  j["N1Hat"] = shear([](const Mat3& m) { return m(0, 0) - m(1, 1); }, nullptr);
+  j["N2Hat"] = shear([](const Mat3& m) { return m(1, 1) - m(2, 2); }, nullptr);
+  auto ratios = [&](auto part) {
+    const MeanError xx = series([&](const Sample& s) { return part(s)(0, 0); });
+    auto ratio = [&](int k) {
+      const MeanError kk = series([&](const Sample& s) { return part(s)(k, k); });
+      const double r = kk.mean / xx.mean;
+      const MeanError lin = series([&](const Sample& s) { return part(s)(k, k) - r * part(s)(0, 0); });
+      return nlohmann::json{{"mean", num(r)}, {"error", num(lin.error / std::fabs(xx.mean))}};
+    };
+    return nlohmann::json{{"lambda2", ratio(1)}, {"lambda3", ratio(2)}};
+  };
+  j["anisotropy"] = {{"total", ratios([](const Sample& s) { return s.stress.total(); })},
+                     {"contact", ratios([](const Sample& s) -> const Mat3& { return s.stress.contact; })},
+                     {"fluid", ratios([](const Sample& s) -> const Mat3& { return s.stress.fluid; })},
+                     {"kinetic", ratios([](const Sample& s) -> const Mat3& { return s.stress.kinetic; })}};
   j["etaS"] = eta > 0 ? nlohmann::json(sT / (eta * g)) : nlohmann::json();
   j["fluidShareOfSigma"] = sF / sT;
   j["mu"] = sT / pT.mean;

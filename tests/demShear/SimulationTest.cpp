@@ -1,9 +1,13 @@
 // Whole runs: affine streaming, restarts and thread-count invariance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -302,4 +306,60 @@ TEST(Simulation, DamagedCheckpointIsRefused) {
   }
   const std::string e = restartRefusal(b, path);
   EXPECT_NE(e.find("the checksum does not match"), std::string::npos) << "a damaged checkpoint: " << e;
+}
+
+// The suspension balance model's ratios in summary.json against the time
+// series: with P = -tr(sigma)/3, N1 = sigma_xx - sigma_yy, N2 = sigma_yy -
+// sigma_zz (timeseries.csv), sigma_xx = -P + (2 N1 + N2)/3, sigma_yy = -P +
+// (N2 - N1)/3, sigma_zz = -P - (N1 + 2 N2)/3; lambda2 and lambda3 are the
+// ratios of the steady means of sigma_yy and sigma_zz to sigma_xx's. In a
+// dense shear all three are compressive and the gradient direction carries
+// the most (lambda2 > lambda3 > 0, as every measurement of the suspension
+// balance model's ratios has it).
+TEST(Simulation, NormalStressRatiosAreTheSteadyMeansOfTheTimeSeries) {
+  const nlohmann::json j = viscousRun(kReadings[0], "demShearNormalStresses");
+  std::ifstream ts(std::filesystem::temp_directory_path() / "demShearNormalStresses" / "timeseries.csv");
+  std::string line;
+  std::getline(ts, line);
+  std::vector<std::string> names;
+  for (std::size_t a = 0, b; a <= line.size(); a = b + 1) {
+    b = line.find(',', a);
+    if (b == std::string::npos) b = line.size();
+    names.push_back(line.substr(a, b - a));
+  }
+  auto col = [&](const std::string& n) { return std::size_t(std::find(names.begin(), names.end(), n) - names.begin()); };
+  const std::size_t iStrain = col("strain"), iP = col("P"), iN1 = col("N1"), iN2 = col("N2");
+  ASSERT_LT(iN2, names.size());
+  double xx = 0, yy = 0, zz = 0, n1 = 0;
+  int n = 0;
+  while (std::getline(ts, line)) {
+    std::vector<double> v;
+    std::stringstream in(line);
+    for (std::string cell; std::getline(in, cell, ',');) v.push_back(std::stod(cell));
+    if (v[iStrain] < 0.4) continue;  // the run's transient strain
+    const double P = v[iP], N1 = v[iN1], N2 = v[iN2];
+    xx += -P + (2 * N1 + N2) / 3;
+    yy += -P + (N2 - N1) / 3;
+    zz += -P - (N1 + 2 * N2) / 3;
+    n1 += N1;
+    ++n;
+  }
+  ASSERT_GT(n, 10);
+  const auto& a = j["anisotropy"]["total"];
+  // the time series carries 10 digits
+  EXPECT_NEAR(a["lambda2"]["mean"].get<double>(), yy / xx, 1e-8);
+  EXPECT_NEAR(a["lambda3"]["mean"].get<double>(), zz / xx, 1e-8);
+  EXPECT_NEAR(j["N1Hat"]["total"]["mean"].get<double>(), n1 / n, 1e-8 * std::fabs(xx / n));
+  EXPECT_LT(xx, 0.0);
+  const double l2 = a["lambda2"]["mean"], l3 = a["lambda3"]["mean"];
+  const double e2 = a["lambda2"]["error"], e3 = a["lambda3"]["error"];
+  EXPECT_GT(e2, 0.0);
+  EXPECT_LT(e2, 0.2);
+  EXPECT_GT(l3, 0.0);
+  EXPECT_GT(l2, l3 - 2 * std::hypot(e2, e3)) << "lambda2 " << l2 << " +- " << e2 << ", lambda3 " << l3 << " +- " << e3;
+  // the parts add up to the whole
+  const auto& N2 = j["N2Hat"];
+  EXPECT_NEAR(N2["total"]["mean"].get<double>(),
+              N2["contact"]["mean"].get<double>() + N2["fluid"]["mean"].get<double>() + N2["kinetic"]["mean"].get<double>(),
+              1e-10 * std::fabs(xx / n));
 }

@@ -18,6 +18,8 @@ enum Col : std::size_t {
   P, PErr, PContact, PFluid, PKinetic,
   Mu, EtaS, FabricA12Contact, FabricA12Lubrication, CorrelationLength,
   SigmaXYrxFy, SigmaXYryFx, CoordinationNumber, SpinOverFlowRotation, DissipationImbalance,
+  N1, N1Err, N1Contact, N1Fluid, N1Kinetic, N2, N2Err, N2Contact, N2Fluid, N2Kinetic,
+  Lambda2, Lambda2Err, Lambda3, Lambda3Err,
   Count
 };
 
@@ -52,6 +54,20 @@ inline constexpr std::array<Column, Count> columns = {{
     {"coordinationNumber", "mean contacts per particle"},
     {"spinOverFlowRotation", "mean spin over the flow's rotation -gammaDot/2"},
     {"dissipationImbalance", "relative imbalance of power in and dissipated"},
+    {"N1", "first normal stress difference sigma_xx - sigma_yy (tension positive; x flow, y gradient, z vorticity)"},
+    {"N1_err", "its error, as sigmaXY_err"},
+    {"N1_contact", "contact part of N1"},
+    {"N1_fluid", "lubrication part of N1"},
+    {"N1_kinetic", "kinetic part of N1"},
+    {"N2", "second normal stress difference sigma_yy - sigma_zz"},
+    {"N2_err", "its error, as sigmaXY_err"},
+    {"N2_contact", "contact part of N2"},
+    {"N2_fluid", "lubrication part of N2"},
+    {"N2_kinetic", "kinetic part of N2"},
+    {"lambda2", "suspension balance model ratio sigma_yy/sigma_xx of the whole (particle) stress"},
+    {"lambda2_err", "its error, as sigmaXY_err"},
+    {"lambda3", "suspension balance model ratio sigma_zz/sigma_xx"},
+    {"lambda3_err", "its error, as sigmaXY_err"},
 }};
 
 inline const char* name(Col c) { return columns[c].name; }
