@@ -44,7 +44,7 @@ bad_run(moreThanTheMachinesMemory "1000000000 particles at phi 0.56 need about .
 bad_run(cellGridOfADiluteBox "2000 particles at phi 1e-09 need about .* GB for the cell grid of the box" --phi 1e-9)
 bad_run(noAveragedSamples "sampleStrain \\(default\\) leaves fewer than 10 samples in the averaged strain" --strain 1 --transient-strain 0.98)
 add_test(NAME demShear.badInput.verifyWithoutRows
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "headerOnly.csv: no data rows: nothing to verify" ${ds} verify --coeffs ${CMAKE_CURRENT_SOURCE_DIR}/inputs/headerOnly.csv --table ${CMAKE_CURRENT_SOURCE_DIR}/inputs/headerOnly.csv)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "headerOnly.csv: no data rows \\(a header only\\): the table is empty" ${ds} verify --coeffs ${CMAKE_CURRENT_SOURCE_DIR}/inputs/headerOnly.csv --table ${CMAKE_CURRENT_SOURCE_DIR}/inputs/headerOnly.csv)
 add_test(NAME demShear.badInput.verifyNegativeTolerance
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "--tolerance must be a finite number >= 0" ${ds} verify --coeffs ${CMAKE_CURRENT_SOURCE_DIR}/inputs/headerOnly.csv --table ${CMAKE_CURRENT_SOURCE_DIR}/inputs/headerOnly.csv --tolerance -1)
 bad_run(notACheckpoint "--restart .*: not a demShear checkpoint" --restart ${CMAKE_CURRENT_SOURCE_DIR}/inputs/bad.toml)
@@ -62,3 +62,17 @@ add_test(NAME demShear.badInput.microstructureNoRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "nowhere: neither a run folder \\(summary.json\\) nor a sweep folder \\(points/\\)" ${ds} microstructure nowhere)
 add_test(NAME demShear.badInput.microstructureNotASummary
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "bad.toml: not a demShear summary" ${ds} microstructure ${CMAKE_CURRENT_SOURCE_DIR}/inputs/bad.toml)
+
+# a table or coefficients file that holds nothing, or a row twice: refused
+set(in ${CMAKE_CURRENT_SOURCE_DIR}/inputs)
+add_test(NAME demShear.badInput.fitWithoutRows
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "headerOnly.csv: no data rows .*the table is empty" ${ds} fit --table ${in}/headerOnly.csv --fit alphaHardF)
+add_test(NAME demShear.badInput.fitDuplicateRow
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "duplicateRow.csv:4: the state point phi=0.5.* is already on line 2" ${ds} fit --table ${in}/duplicateRow.csv --fit alphaHardF)
+add_test(NAME demShear.badInput.verifyCommentsOnlyCoefficients
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "commentsOnly.coeffs:1: sets no coefficient" ${ds} verify --coeffs ${in}/commentsOnly.coeffs --table ${in}/twoRows.csv --tolerance 100)
+add_test(NAME demShear.badInput.verifyEmptyCoefficients
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "empty.coeffs:1: sets no coefficient" ${ds} verify --coeffs ${in}/empty.coeffs --table ${in}/twoRows.csv --tolerance 100)
+# the paper's preset is a lubrication model: a dry run contradicts it (it
+# ran dry and its summary said preset NessSun2015)
+bad_run(presetWithoutLubrication "--no-lubrication = false contradicts --preset \"NessSun2015\", which sets lubrication = true" --preset NessSun2015 --no-lubrication)

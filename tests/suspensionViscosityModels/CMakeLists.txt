@@ -48,6 +48,14 @@ bad_input(negativePrefactor "Entry 'alphaQS' = -0.1 .*out of range" NessSun
           "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, alphaQS -0.1,")
 bad_input(unknownStressRatioLaw "Unknown stressRatioLaw muI" NessSun
           "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, stressRatioLaw muI,")
+# a word or two numbers where one number belongs (nan was read as a name
+# and reported as "attempt to read beyond EOF")
+bad_input(phiNotANumber "Entry 'phi' in dictionary .* is not a number: 'nan'" NessSun
+          "d 1e-4, rho 1000, kn 100, nuFluid 1e-4, phi nan,")
+bad_input(twoNumbers "Entry 'kn' in dictionary .* is not a number: '100 5'" NessSun
+          "d 1e-4, rho 1000, kn 100 5, nuFluid 1e-4,")
+bad_input(classicNotANumber "Entry 'nuFluid' in dictionary .* is not a number: 'inf'" KriegerDougherty
+          "nuFluid inf,")
 bad_input(unknownModel "Unknown viscosityModel type NesSun" NesSun "nuFluid 1e-6,")
 bad_input(wrongDimensions "dimensions .0 2 0 0 0 0 0. provided do not match" NessSun
           "d [0 2 0 0 0 0 0] 1e-4, rho 1000, kn 100, nuFluid 1e-4,")

@@ -48,6 +48,10 @@ add_test(NAME solvers.nonNewtonianIcoFoam COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ru
 # The calibration loop in reduced form: sweep (2 points), fit, coefficient
 # file, verify, and the channel case that #includes the file
 add_test(NAME tutorials.demShear.calibration COMMAND ${run} demShear -reduced)
+# ... and as a new user first runs it: the default quick sweep (12 runs of
+# N = 300, about 10 s on 2 cores) with its default verify tolerance (it
+# failed at 0.502 against a fixed 0.5)
+add_test(NAME tutorials.demShear.calibrationDefault COMMAND ${run} demShear)
 # The reproduction study in quick form (N = 400, two phi, one rate, the four
 # readings of eq. 1b): runs end to end, and the paper's own control holds
 # (without tangential lubrication a lower viscosity, diverging more weakly)

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace demShear {
 
@@ -36,6 +37,7 @@ std::vector<FlowPoint> readFlowCurve(const std::string& path) {
                     cPe = col(name(flowCurve::PErr)), cF = col(name(flowCurve::SigmaXYFluid)),
                     cC = col(name(flowCurve::SigmaXYContact));
   std::vector<FlowPoint> out;
+  std::map<std::tuple<double, double, double>, int> rowOf;  // state point -> its line
   int lineNo = 1;
   while (std::getline(in, line)) {
     ++lineNo;
@@ -62,8 +64,19 @@ std::vector<FlowPoint> readFlowCurve(const std::string& path) {
     need(cE, v[cE] >= 0.0 && std::isfinite(v[cE]), "must be a finite viscosity >= 0");
     need(cS, std::isfinite(v[cS]), "must be a finite stress");
     need(cP, std::isfinite(v[cP]), "must be a finite pressure");
+    // one row per state point (the mean over its seeds): a repeated row
+    // would count as new data and shrink the fit's errors
+    const auto [it, fresh] = rowOf.insert({{v[cPhi], v[cG], v[cE]}, lineNo});
+    if (!fresh)
+      throw std::runtime_error(path + ":" + std::to_string(lineNo) + ": the state point " + head[cPhi] + "=" +
+                               std::to_string(v[cPhi]) + ", " + head[cG] + "=" + std::to_string(v[cG]) + ", " +
+                               head[cE] + "=" + std::to_string(v[cE]) + " is already on line " +
+                               std::to_string(it->second) +
+                               " (one row per state point: runs of several seeds are averaged into one row, "
+                               "as demShear sweep writes it)");
     out.push_back({v[cPhi], v[cG], v[cE], v[cS], v[cSe], v[cP], v[cPe], v[cF] / v[cS], v[cC], v[cF]});
   }
+  if (out.empty()) throw std::runtime_error(path + ": no data rows (a header only): the table is empty");
   return out;
 }
 

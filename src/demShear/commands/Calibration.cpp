@@ -62,8 +62,14 @@ int VerifyCommand::execute() const {
   if (!(tolerance >= 0.0) || !std::isfinite(tolerance))
     throw ConfigError("--tolerance must be a finite number >= 0, got " + std::to_string(tolerance));
   const std::vector<FlowPoint> data = readFlowCurve(table);
-  if (data.empty()) throw ConfigError(table + ": no data rows: nothing to verify");
-  const suspension::NessSunCoefficients c = readCoefficients(coeffFile);
+  std::vector<std::string> defaulted;
+  const suspension::NessSunCoefficients c = readCoefficients(coeffFile, &defaulted);
+  if (!defaulted.empty()) {
+    std::string keys;
+    for (const std::string& k : defaulted) keys += (keys.empty() ? "" : ", ") + k;
+    std::printf("demShear verify: %s does not set %s: Table I's value%s\n", coeffFile.c_str(), keys.c_str(),
+                defaulted.size() > 1 ? "s are used" : " is used");
+  }
   double worst = 0.0;
   std::map<std::string, double> byRegime;
   std::printf("  %-8s %-10s %-10s %-13s %10s %10s\n", "phi", "gammaHat", "etaHat", "regime", "sigma err", "P err");

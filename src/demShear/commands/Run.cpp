@@ -46,8 +46,11 @@ int RunCommand::execute() {
       k->set(merged, flagText[k->name], k->flag);
       merged.source[k->name] = k->flag;
     }
+  if (noLub) {
+    merged.lubrication = false;
+    merged.source["lubrication"] = "--no-lubrication";
+  }
   merged.applyPreset();
-  if (noLub) merged.lubrication = false;
 
   if (!seedList.empty()) {
     if (!restartFile.empty()) throw ConfigError("--seeds and --restart do not go together (an ensemble resumes by itself)");

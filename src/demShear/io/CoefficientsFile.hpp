@@ -47,11 +47,14 @@ inline void writeCoefficients(const std::string& path, const suspension::NessSun
 
 /// Read a coefficient file: "key value;" entries (// and /* */ comments),
 /// the keys of the schema and stressRatioLaw, each at most once; a key not
-/// given keeps its default (Table I). Refused, with file:line: key and what
-/// is allowed: an unknown key (a misspelling would silently keep the
-/// default), a value that is not one number (a missing ';' joins two
-/// entries), a value out of its range, NaN, a key given twice.
-inline suspension::NessSunCoefficients readCoefficients(const std::string& path) {
+/// given keeps its default (Table I), and `defaulted` (if given) receives
+/// those keys. Refused, with file:line: key and what is allowed: a file that
+/// sets nothing (empty, or comments only: it would stand for Table I), an
+/// unknown key (a misspelling would silently keep the default), a value that
+/// is not one number (a missing ';' joins two entries), a value out of its
+/// range, NaN, a key given twice.
+inline suspension::NessSunCoefficients readCoefficients(const std::string& path,
+                                                        std::vector<std::string>* defaulted = nullptr) {
   const std::string text = suspension::readText(path);
   // tokens with their lines; ';' is a token of its own
   struct Token {
@@ -131,6 +134,15 @@ inline suspension::NessSunCoefficients readCoefficients(const std::string& path)
     if (!suspension::parseNumber(v, x)) fail(key.line, key.text + " must be a number, got " + v);
     if (!spec->allows(x)) fail(key.line, key.text + " = " + v + " is out of range: allowed " + key.text + " in " + spec->range());
     spec->ref(c) = x;
+  }
+  if (seen.empty())
+    fail(1, "sets no coefficient (the file is empty or holds comments only); a coefficients file, as "
+            "demShear fit writes it, has \"key value;\" entries of " + suspension::coefficientKeys() +
+            ", stressRatioLaw");
+  if (defaulted) {
+    defaulted->clear();
+    for (const suspension::CoefficientSpec& k : suspension::nessSunSchema())
+      if (!seen.count(k.key)) defaulted->push_back(k.key);
   }
   const std::string rel = suspension::coefficientRelations(c);
   if (!rel.empty()) fail(seen.count("muT2") ? seen["muT2"] : 1, rel);

@@ -262,7 +262,8 @@ const std::vector<Preset>& presets() {
   static const std::vector<Preset> all = {
       {"NessSun2015",
        "the paper's model as we read it: eq. 1b on the surfaces' sliding velocity, its force without a torque",
-       {{"tangentialLubrication", "surface"}, {"lubricationTorque", "false"}}},
+       // a model of the lubrication: a dry run (--no-lubrication) contradicts it
+       {{"lubrication", "true"}, {"tangentialLubrication", "surface"}, {"lubricationTorque", "false"}}},
   };
   return all;
 }

@@ -96,7 +96,37 @@ Foam::scalar Foam::viscosityModels::suspensionViscosityModel::readCoeff
             << exit(FatalIOError);
     }
 
-    // Accepts "key value;" and "key [dims] value;" (dimensions are checked)
+    // Accepts "key value;" and "key [dims] value;" (dimensions are checked):
+    // after an optional [dims] block, one number. (dimensionedScalar would
+    // take a word such as nan or inf for a name and then report "attempt to
+    // read beyond EOF")
+    {
+        const ITstream& is = ePtr->stream();
+        label first = 0;
+        if (is.size() && is[0].isPunctuation() && is[0].pToken() == token::BEGIN_SQR)
+        {
+            while (first < is.size() && !(is[first].isPunctuation() && is[first].pToken() == token::END_SQR))
+            {
+                ++first;
+            }
+            ++first;
+        }
+        if (is.size() - first != 1 || !is[first].isNumber())
+        {
+            OStringStream got;
+            for (label i = first; i < is.size(); ++i)
+            {
+                got << (i > first ? " " : "") << is[i];
+            }
+            FatalIOErrorInFunction(coeffs_)
+                << "Entry '" << key << "' in dictionary " << coeffs_.name()
+                << " (line " << ePtr->startLineNumber() << ") is not a number: '"
+                << got.str().c_str() << "'" << nl
+                << "    Allowed: " << key << " <number>; or " << key << " "
+                << dims << " <number>; (SI units)" << nl
+                << exit(FatalIOError);
+        }
+    }
     const dimensionedScalar ds(key, dims, coeffs_);
     const scalar v = ds.value();
 
