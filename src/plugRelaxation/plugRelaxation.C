@@ -15,6 +15,7 @@ License
 #include "surfaceInterpolate.H"
 #include "volFields.H"
 #include "surfaceFields.H"
+#include "solutionControl.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -156,10 +157,29 @@ void Foam::fv::plugRelaxation::checkCoupling() const
     {
         return;
     }
-    for (const word algorithm : {"SIMPLE", "PIMPLE"})
+    // The solver's own algorithm (its solutionControl, registered before
+    // the fvOptions are built): a case for both simpleFoam and pimpleFoam
+    // has both dictionaries, and only the one its solver reads counts.
+    // Without a control (a utility), every algorithm dictionary present.
+    const solutionControl* control =
+        mesh_.findObject<solutionControl>(solutionControl::typeName);
+    List<dictionary> algorithms;
+    if (control)
     {
-        const dictionary* dPtr = mesh_.solutionDict().findDict(algorithm);
-        if (dPtr && !dPtr->lookupOrDefault<bool>("consistent", false))
+        algorithms.append(control->dict());
+    }
+    else
+    {
+        for (const word algorithm : {"SIMPLE", "PIMPLE"})
+        {
+            const dictionary* dPtr = mesh_.solutionDict().findDict(algorithm);
+            if (dPtr) algorithms.append(*dPtr);
+        }
+    }
+    for (const dictionary& d : algorithms)
+    {
+        const dictionary* dPtr = &d;
+        if (!dPtr->lookupOrDefault<bool>("consistent", false))
         {
             FatalIOErrorInFunction(*dPtr)
                 << "plugRelaxation " << name_ << " needs SIMPLEC: "

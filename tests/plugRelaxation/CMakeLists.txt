@@ -10,3 +10,6 @@ bad_plug_relaxation(simpleNotSimplec "needs SIMPLEC: 'consistent' is off" consis
 bad_plug_relaxation(nuRelaxMaxZero "Entry 'nuRelaxMax' .* is not allowed: 0$" nuRelaxMax=0)
 bad_plug_relaxation(noViscosityField "there is no viscosity field 'nuX'" nu=nuX)
 bad_plug_relaxation(nuRelaxMaxWord "Entry 'nuRelaxMax' .* is not allowed: fast$" nuRelaxMax=fast)
+# simpleFoam reads SIMPLE only: a PIMPLE dictionary without SIMPLEC beside it
+# (a case for both solvers, as tutorials/channelMigration) is not refused
+add_test(NAME openfoam.plugRelaxation.pimpleDictionaryIgnoredBySimpleFoam COMMAND ${check} --expect-pass pimple:no)
