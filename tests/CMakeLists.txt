@@ -7,7 +7,8 @@ add_executable(rheologyTests
   rheology/ClassicLawsTest.cpp
   rheology/FlowCurveTest.cpp
   rheology/NessSunSchemaTest.cpp
-  rheology/coefficientFiles/NessSunCoefficientsIOTest.cpp)
+  rheology/coefficientFiles/NessSunCoefficientsIOTest.cpp
+  rheology/coefficientFiles/FoamTextTest.cpp)
 target_link_libraries(rheologyTests PRIVATE rheology GTest::gtest_main)
 target_compile_definitions(rheologyTests PRIVATE SVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(rheologyTests DISCOVERY_TIMEOUT 60)

@@ -116,3 +116,18 @@ add_test(NAME openfoam.homogeneousShear.capAboveMaxPacking
 # decomposed checks take two cores each (see tests/tutorials/CMakeLists.txt)
 set_tests_properties(openfoam.homogeneousShear.parallel openfoam.strainRate.boxParallel
                      openfoam.strainRate.wedgeParallel PROPERTIES PROCESSORS 2)
+
+# An #include'd coefficients file (demShear fit's output): the log names, for
+# every coefficient, its value and where it came from (the case's file, the
+# included one, the default: a partial file ran on Table I's alphaQS and the
+# log named only phiC), and a key given twice in it is refused (OpenFOAM kept
+# the second silently)
+add_test(NAME openfoam.NessSun.coefficientSources
+         COMMAND ${check} --include "alphaQS 0.3,phiC 0.58"
+                 --expect-log "kn 100 \\(constant/transportProperties\\).*alphaHardC 0.021 \\(default\\)" NessSun)
+add_test(NAME openfoam.NessSun.coefficientSourcesIncluded
+         COMMAND ${check} --include "alphaQS 0.3,phiC 0.58"
+                 --expect-log "alphaQS 0.3 \\(constant/included\\)" NessSun)
+add_test(NAME openfoam.badInput.includedKeyTwice
+         COMMAND ${check} --include "alphaQS 0.3,phiC 0.58,alphaQS 0.4"
+                 --expect-fail "Entry 'alphaQS' is given twice in .*included.* \\(lines 2 and 4\\)" NessSun)

@@ -125,6 +125,82 @@ inline std::map<std::string, std::string> foamEntries(const std::string& text,
   return m;
 }
 
+/// The first keyword given twice at the top level of a dictionary text (an
+/// #include'd coefficients file: OpenFOAM keeps the last silently), with the
+/// lines of both; key empty if none. // and /* */ comments, sub-dictionaries
+/// and #directives are skipped.
+struct RepeatedEntry {
+  std::string key;
+  int firstLine = 0, secondLine = 0;
+};
+
+inline RepeatedEntry repeatedEntry(const std::string& text) {
+  RepeatedEntry r;
+  std::map<std::string, int> seen;
+  int line = 1, depth = 0;
+  bool atKey = true;      // the next word starts a statement
+  bool directive = false; // a #directive's statement ends with its line
+  std::string word;
+  int wordLine = 1;
+  auto endWord = [&]() {
+    if (word.empty()) return;
+    if (atKey && depth == 0) {
+      if (word[0] == '#') {
+        directive = true;
+      } else if (r.key.empty()) {
+        const auto it = seen.find(word);
+        if (it != seen.end()) {
+          r.key = word;
+          r.firstLine = it->second;
+          r.secondLine = wordLine;
+        } else {
+          seen[word] = wordLine;
+        }
+      }
+    }
+    atKey = false;
+    word.clear();
+  };
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    if (ch == '/' && i + 1 < text.size() && (text[i + 1] == '/' || text[i + 1] == '*')) {
+      endWord();
+      const bool block = text[i + 1] == '*';
+      for (i += 2; i < text.size(); ++i) {
+        if (!block && text[i] == '\n') break;
+        if (block && text[i] == '*' && i + 1 < text.size() && text[i + 1] == '/') {
+          ++i;
+          break;
+        }
+        if (text[i] == '\n') ++line;
+      }
+      if (!block) --i;  // the newline ends the line below
+      continue;
+    }
+    if (std::isspace(static_cast<unsigned char>(ch))) {
+      endWord();
+      if (ch == '\n') {
+        ++line;
+        if (directive) {
+          atKey = true;
+          directive = false;
+        }
+      }
+      continue;
+    }
+    if (ch == ';' || ch == '{' || ch == '}') {
+      endWord();
+      depth += ch == '{' ? 1 : ch == '}' ? -1 : 0;
+      atKey = true;
+      continue;
+    }
+    if (word.empty()) wordLine = line;
+    word += ch;
+  }
+  endWord();
+  return r;
+}
+
 }  // namespace suspension
 
 #endif

@@ -121,12 +121,21 @@ void Foam::viscosityModels::NessSun::readModelCoeffs()
     }
 
     law_.set(c, m);
+    checkIncludedFiles();
 
     Info<< type() << ": d " << m.d << " m, rho " << m.rho << " kg/m3, kn "
         << m.kn << " N/m, etaF " << m.etaF << " Pa s; etaHat "
         << law_.etaHat() << ", time scale " << law_.timeScale()
         << " s, phiC " << c.phiC << ", stress ratio law "
         << suspension::name(sr.law) << endl;
+    {
+        wordList keys({"d", "rho", "kn"});
+        for (const suspension::CoefficientSpec& k : suspension::nessSunSchema())
+        {
+            keys.append(k.key);
+        }
+        reportSources(keys);
+    }
 
     if (writeFields_ && !particlePressure_.valid())
     {

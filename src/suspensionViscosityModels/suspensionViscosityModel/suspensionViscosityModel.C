@@ -13,6 +13,9 @@ License
 #include "suspensionViscosityModel.H"
 #include "surfaceFields.H"
 #include "OStringStream.H"
+#include "OSspecific.H"
+#include "coefficientFiles/FoamText.hpp"
+#include <sstream>
 #include "gaussGrad.H"
 #include "extrapolatedCalculatedFvPatchFields.H"
 
@@ -68,6 +71,138 @@ void Foam::checkInRange
 
 // * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
 
+Foam::List<Foam::fileName>
+Foam::viscosityModels::suspensionViscosityModel::includedFiles() const
+{
+    // The entries of an #include'd file carry no file name of their own, so
+    // the case's dictionary file is read as text: the #include and
+    // #includeIfPresent lines of the coefficients' block, in order, their
+    // paths expanded ($FOAM_CASE) and taken relative to the file
+    List<fileName> files;
+    const fileName top(dictionaryFile());
+    if (top.empty())
+    {
+        return files;
+    }
+    const std::string text(suspension::readText(top));
+    const std::string block(coeffs_.dictName());
+    std::size_t k = 0;
+    while ((k = text.find(block, k)) != std::string::npos)
+    {
+        const std::size_t open = text.find_first_not_of(" \t\r\n", k + block.size());
+        k += block.size();
+        if (open == std::string::npos || text[open] != '{') continue;
+        int depth = 0;
+        std::size_t end = open;
+        for (; end < text.size(); ++end)
+        {
+            depth += text[end] == '{' ? 1 : text[end] == '}' ? -1 : 0;
+            if (depth == 0) break;
+        }
+        std::istringstream lines(text.substr(open + 1, end - open - 1));
+        for (std::string line; std::getline(lines, line);)
+        {
+            const std::size_t h = line.find_first_not_of(" \t");
+            if (h == std::string::npos || line.compare(h, 8, "#include") != 0) continue;
+            const std::size_t q0 = line.find('"', h), q1 = line.find('"', q0 + 1);
+            if (q0 == std::string::npos || q1 == std::string::npos) continue;
+            fileName f(line.substr(q0 + 1, q1 - q0 - 1));
+            f.expand();
+            if (!f.isAbsolute()) f = top.path()/f;
+            files.append(f);
+        }
+        break;
+    }
+    return files;
+}
+
+
+void Foam::viscosityModels::suspensionViscosityModel::checkIncludedFiles() const
+{
+    // OpenFOAM keeps the last of a key given twice without a word; in a
+    // coefficients file #include'd into the block (demShear fit's output)
+    // that is refused, with both lines; and each coefficient's source is
+    // the last included file that sets it, else the case's file
+    for (const fileName& f : includedFiles())
+    {
+        if (!isFile(f)) continue;
+        const std::string text(suspension::readText(f));
+        const suspension::RepeatedEntry r = suspension::repeatedEntry(text);
+        if (!r.key.empty())
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << "Entry '" << r.key.c_str() << "' is given twice in " << f
+                << " (lines " << r.firstLine << " and " << r.secondLine
+                << "), included into " << coeffs_.name() << nl
+                << "    OpenFOAM would keep the second silently. Allowed: each"
+                << " coefficient once" << nl
+                << exit(FatalIOError);
+        }
+        for (const auto& kv : suspension::foamEntries(text))
+        {
+            const word key(kv.first);
+            if (sources_.found(key) && sources_[key] != "default")
+            {
+                sources_.set(key, relativeToCase(f));
+            }
+        }
+    }
+}
+
+
+Foam::fileName
+Foam::viscosityModels::suspensionViscosityModel::dictionaryFile() const
+{
+    // coeffs_ is named <file>.<dictionary>[.<dictionary>...]: the longest
+    // prefix that is a file
+    std::string name(coeffs_.name());
+    while (!name.empty() && !isFile(fileName(name)))
+    {
+        const std::size_t dot = name.rfind('.');
+        const std::size_t slash = name.rfind('/');
+        if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+        {
+            return fileName();
+        }
+        name.resize(dot);
+    }
+    return fileName(name);
+}
+
+
+Foam::string Foam::viscosityModels::suspensionViscosityModel::relativeToCase
+(
+    const fileName& f
+)
+{
+    const std::string caseDir(getEnv("FOAM_CASE"));
+    const std::string s(f);
+    if (!caseDir.empty() && s.compare(0, caseDir.size() + 1, caseDir + "/") == 0)
+    {
+        return s.substr(caseDir.size() + 1);
+    }
+    return s;
+}
+
+
+void Foam::viscosityModels::suspensionViscosityModel::reportSources
+(
+    const wordList& keys
+) const
+{
+    Info<< "    " << type() << " coefficients (value, from):";
+    label n = 0;
+    for (const word& k : keys)
+    {
+        const auto iter = sources_.cfind(k);
+        if (!iter.found()) continue;
+        Info<< (n++ % 4 == 0 ? "\n        " : ",  ") << k << " "
+            << (values_.found(k) ? values_[k] : scalar(0))
+            << " (" << iter.val().c_str() << ")";
+    }
+    Info<< endl;
+}
+
 Foam::scalar Foam::viscosityModels::suspensionViscosityModel::readCoeff
 (
     const word& key,
@@ -86,6 +221,8 @@ Foam::scalar Foam::viscosityModels::suspensionViscosityModel::readCoeff
     {
         if (deflt)
         {
+            sources_.set(key, "default");
+            values_.set(key, *deflt);
             return *deflt;
         }
         FatalIOErrorInFunction(coeffs_)
@@ -129,6 +266,8 @@ Foam::scalar Foam::viscosityModels::suspensionViscosityModel::readCoeff
     }
     const dimensionedScalar ds(key, dims, coeffs_);
     const scalar v = ds.value();
+    sources_.set(key, relativeToCase(dictionaryFile()));
+    values_.set(key, v);
 
     OStringStream unit;
     unit << dims;

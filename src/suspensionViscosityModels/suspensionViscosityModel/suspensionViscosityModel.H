@@ -172,6 +172,28 @@ protected:
             return readCoeff(key, dims, lo, hi, loOpen, hiOpen, &deflt);
         }
 
+        //- Where each coefficient readCoeff read came from: the case's
+        //- file, an #include'd one (checkIncludedFiles), or "default"; and
+        //- its value
+        mutable HashTable<string> sources_;
+        mutable HashTable<scalar> values_;
+
+        //- A file name relative to the case directory where inside it
+        static string relativeToCase(const fileName& f);
+
+        //- The file coeffs_ was read from (empty if none)
+        fileName dictionaryFile() const;
+
+        //- The files #include'd in coeffs_'s block of its dictionary file
+        List<fileName> includedFiles() const;
+
+        //- Refuse a key given twice in an #include'd file of coeffs_, and
+        //- name the included file as the source of the keys it sets
+        void checkIncludedFiles() const;
+
+        //- Log each of keys that readCoeff read: its value and source
+        void reportSources(const wordList& keys) const;
+
         //- Count a keyword of coeffs_ as this model's (readCoeff does it
         //- for the keywords it reads); read() refuses any other
         void noteKeyword(const word& key) const
