@@ -148,15 +148,7 @@ void Foam::fv::plugRelaxation::checkCoupling() const
     // pressure-velocity coupling (consistent no) the pseudo-inertia taken
     // back is what kept it stable, and the run diverges; SIMPLEC's
     // (consistent yes) converges.
-    bool relaxed = false;
-    for (const word& f : fieldNames_)
-    {
-        relaxed = relaxed || mesh_.relaxEquation(f);
-    }
-    if (!relaxed)
-    {
-        return;
-    }
+    //
     // The solver's own algorithm (its solutionControl, registered before
     // the fvOptions are built): a case for both simpleFoam and pimpleFoam
     // has both dictionaries, and only the one its solver reads counts.
@@ -178,12 +170,24 @@ void Foam::fv::plugRelaxation::checkCoupling() const
     }
     for (const dictionary& d : algorithms)
     {
-        const dictionary* dPtr = &d;
-        if (!dPtr->lookupOrDefault<bool>("consistent", false))
+        // which equations the algorithm relaxes (constrain() acts on the
+        // same): SIMPLE the field's; PIMPLE its final iteration's (the
+        // field's Final entry), and the field's in the outer iterations
+        // before it
+        const bool pimple = d.dictName() == "PIMPLE";
+        const bool outer = d.lookupOrDefault<label>("nOuterCorrectors", 1) > 1;
+        bool relaxed = false;
+        for (const word& f : fieldNames_)
         {
-            FatalIOErrorInFunction(*dPtr)
+            relaxed = relaxed
+                || (pimple && mesh_.relaxEquation(f + "Final"))
+                || ((!pimple || outer) && mesh_.relaxEquation(f));
+        }
+        if (relaxed && !d.lookupOrDefault<bool>("consistent", false))
+        {
+            FatalIOErrorInFunction(d)
                 << "plugRelaxation " << name_ << " needs SIMPLEC: "
-                << "'consistent' is off in " << dPtr->name() << "." << nl
+                << "'consistent' is off in " << d.name() << "." << nl
                 << "    Allowed: consistent yes; (with SIMPLE's own coupling"
                 << " the pseudo-inertia this option takes back is what keeps"
                 << " the pressure-velocity iteration stable)" << nl

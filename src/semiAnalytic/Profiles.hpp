@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "FlowCurve.hpp"
+#include "MigrationLaw.hpp"
 #include "NessSunLaw.hpp"
 
 namespace suspension {
@@ -191,7 +192,8 @@ inline double restStressRatio(const NessSunLaw& law) {
   return stressRatio(law.coefficients().stressRatio, 0.0).mu;
 }
 
-inline MigrationState migrationState(const NessSunLaw& law, double tau, double P) {
+/// The state where the shear stress is tau and the law's own pressure P
+inline MigrationState lawMigrationState(const NessSunLaw& law, double tau, double P) {
   const StressRatioParams& sr = law.coefficients().stressRatio;
   const double PHat = P / law.stressScale(), mu = tau / P;
   MigrationState st;
@@ -227,6 +229,15 @@ inline MigrationState migrationState(const NessSunLaw& law, double tau, double P
   return st;
 }
 
+/// The state where the shear stress is tau and the migration's pressure P:
+/// the law's pressure Pl = P/s(phi) with s = dilutePressureFactor(phi,
+/// phiDilute) (src/suspensionMigration/MigrationLaw.hpp, as in the function
+/// object), so below phiDilute Pl is found such that s(phi(Pl)) Pl = P
+/// (increasing in Pl: a larger law pressure at the same tau is a denser
+/// state); the shear stress mu(K) Pl is the law's, as the viscosity's.
+inline MigrationState migrationState(const NessSunLaw& law, double tau, double P,
+                                     double phiDilute = kDefaultPhiDilute);
+
 /// x > 0 with f(x) = target for f increasing, from a bracket [lo, hi] that
 /// the call widens by factors of 4 (within [1e-300, 1e300]): the Illinois
 /// variant of false position on ln x, to a relative 1e-14 in x
@@ -261,6 +272,16 @@ inline double solveIncreasing(const std::function<double(double)>& f, double tar
   return std::exp(0.5 * (a + b));
 }
 
+inline MigrationState migrationState(const NessSunLaw& law, double tau, double P, double phiDilute) {
+  const MigrationState st = lawMigrationState(law, tau, P);
+  if (!(st.phi < phiDilute)) return st;
+  auto carried = [&](double Pl) {
+    return dilutePressureFactor(lawMigrationState(law, tau, Pl).phi, phiDilute).value * Pl;
+  };
+  const double Pl = solveIncreasing(carried, P, P, 2.0 * P, "migrationState: the law's pressure below phiDilute");
+  return lawMigrationState(law, tau, Pl);
+}
+
 /// Steady shear-induced migration in the plane channel of ChannelProfile,
 /// by the suspension balance model (src/suspensionMigration): at steady
 /// state the gradient-direction particle stress is uniform across the gap,
@@ -271,8 +292,9 @@ inline double solveIncreasing(const std::function<double(double)>& f, double tar
 /// any mesh or transport scheme.
 class ChannelMigrationProfile {
  public:
-  ChannelMigrationProfile(const NessSunLaw& law, double phiMean, double G, double h)
-      : law_(law), G_(G), h_(h) {
+  ChannelMigrationProfile(const NessSunLaw& law, double phiMean, double G, double h,
+                          double phiDilute = kDefaultPhiDilute)
+      : law_(law), G_(G), h_(h), phiDilute_(phiDilute) {
     if (!(phiMean > 0.0 && phiMean < 1.0)) throw std::invalid_argument("ChannelMigrationProfile: phi in (0, 1)");
     P0_ = solveIncreasing([this](double P) { return meanPhi(P); }, phiMean, 1e-3 * law.stressScale(),
                           1e-3 * law.stressScale(), "ChannelMigrationProfile: the mean phi");
@@ -293,7 +315,7 @@ class ChannelMigrationProfile {
 
  private:
   MigrationState state(double s, double P0) const {
-    return migrationState(law_, law_.material().rho * G_ * s, P0);
+    return migrationState(law_, law_.material().rho * G_ * s, P0, phiDilute_);
   }
   double plugHalfWidth(double P0) const {
     return std::min(h_, restStressRatio(law_) * P0 / (law_.material().rho * G_));
@@ -305,7 +327,7 @@ class ChannelMigrationProfile {
   }
 
   const NessSunLaw& law_;
-  double G_, h_;
+  double G_, h_, phiDilute_;
   double P0_ = 0.0;
 };
 
@@ -324,8 +346,9 @@ class ChannelMigrationProfile {
 class TaylorCouetteMigrationProfile {
  public:
   TaylorCouetteMigrationProfile(const NessSunLaw& law, double phiMean, double Ri, double Ro,
-                                double Omega, double lambda2)
-      : law_(law), phiMean_(phiMean), Ri_(Ri), Ro_(Ro), beta_((1.0 - lambda2) / lambda2) {
+                                double Omega, double lambda2, double phiDilute = kDefaultPhiDilute)
+      : law_(law), phiMean_(phiMean), Ri_(Ri), Ro_(Ro), beta_((1.0 - lambda2) / lambda2),
+        phiDilute_(phiDilute) {
     if (!(phiMean > 0.0 && phiMean < 1.0)) throw std::invalid_argument("TaylorCouetteMigrationProfile: phi in (0, 1)");
     if (!(Ro > Ri && Ri > 0.0)) throw std::invalid_argument("TaylorCouetteMigrationProfile: 0 < Ri < Ro");
     if (!(lambda2 > 0.0 && lambda2 <= 1.0)) throw std::invalid_argument("TaylorCouetteMigrationProfile: lambda2 in (0, 1]");
@@ -350,7 +373,7 @@ class TaylorCouetteMigrationProfile {
  private:
   MigrationState state(double r, double tauI, double Pi) const {
     const double x = r / Ri_;
-    return migrationState(law_, tauI / (x * x), Pi * std::pow(x, beta_));
+    return migrationState(law_, tauI / (x * x), Pi * std::pow(x, beta_), phiDilute_);
   }
   // tau/P = (taui/Pi) (r/Ri)^-(2 + beta) falls to mu(0) at the edge
   double bandEdge(double tauI, double Pi) const {
@@ -375,7 +398,7 @@ class TaylorCouetteMigrationProfile {
   double omegaInner(double tauI) const { return omegaFrom(Ri_, tauI, innerPressure(tauI)); }
 
   const NessSunLaw& law_;
-  double phiMean_, Ri_, Ro_, beta_;
+  double phiMean_, Ri_, Ro_, beta_, phiDilute_;
   double tauI_ = 0.0, Pi_ = 0.0;
 };
 

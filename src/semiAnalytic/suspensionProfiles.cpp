@@ -354,6 +354,9 @@ int main(int argc, char** argv) {
   mi->add_option("--h", h, "channel half-width [m]")->required()->check(CLI::PositiveNumber);
   mi->add_option("--foam-phi", foamPhi, "OpenFOAM solid fraction (foamDictionary -value of the phi field)");
   mi->add_option("--tol-phi", tolPhi, "fail above this relative L2 solid fraction error");
+  double phiDilute = suspension::kDefaultPhiDilute;
+  const char* phiDiluteHelp = "the migration's phiDilute: below it its P goes to zero with phi, [0, phiC)";
+  mi->add_option("--phi-dilute", phiDilute, phiDiluteHelp)->check(CLI::Range(0.0, 1.0))->capture_default_str();
 
   double lambda2 = 0.8;
   CLI::App* tm = app.add_subcommand("taylorCouetteMigration",
@@ -367,6 +370,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   tm->add_option("--foam-phi", foamPhi, "OpenFOAM solid fraction (foamDictionary -value of the phi field)");
   tm->add_option("--tol-phi", tolPhi, "fail above this relative L2 solid fraction error");
+  tm->add_option("--phi-dilute", phiDilute, phiDiluteHelp)->check(CLI::Range(0.0, 1.0))->capture_default_str();
 
   double R0 = 0.0, H0 = 0.0, gravity = 9.81, tolShape = -1.0, tolVolume = -1.0;
   std::string foamC, foamAlpha, shapeCsv, regime = "spread";
@@ -438,7 +442,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (mi->parsed()) {
-      const ChannelMigrationProfile p(law, phi, G, h);
+      const ChannelMigrationProfile p(law, phi, G, h, phiDilute);
       std::printf("channelMigration: mean phi %.4g, steady particle pressure P0 %.6g Pa, plug half-width %.4g m (%.1f%% of h)\n",
                   phi, p.pressure(), p.plugHalfWidth(), 100.0 * p.plugHalfWidth() / h);
       std::printf("  phi: centre %.5f, wall %.5f (phiC %.4g); U centre %.6g m/s\n", p.solidFraction(h),
@@ -449,7 +453,7 @@ int main(int argc, char** argv) {
     }
     if (tm->parsed()) {
       // the profile refuses Ro <= Ri and lambda2 outside (0, 1], naming them
-      const TaylorCouetteMigrationProfile p(law, phi, Ri, Ro, omega, lambda2);
+      const TaylorCouetteMigrationProfile p(law, phi, Ri, Ro, omega, lambda2, phiDilute);
       std::printf("taylorCouetteMigration: mean phi %.4g, lambda2 %.4g: P(r) = %.6g Pa (r/Ri)^%.4g, inner wall stress %.6g Pa, torque %.6g N (per m), sheared band to r = %.5g m (%.1f%% of the gap)\n",
                   phi, lambda2, p.innerPressure(), (1.0 - lambda2) / lambda2, p.innerWallShearStress(),
                   p.torquePerLength(), p.bandEdge(), 100.0 * (p.bandEdge() - Ri) / (Ro - Ri));

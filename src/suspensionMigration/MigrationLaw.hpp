@@ -35,6 +35,11 @@ inline double hindrance(Hindrance h, double phi, double n, double phiMax) noexce
   return h == Hindrance::RichardsonZaki ? open : std::max(0.0, 1.0 - phi / phiMax) * open;
 }
 
+/// phiDilute's default (the function object's and the semi-analytic
+/// profiles'): below the phi of the tutorials' walls (0.315 and above) and
+/// of the law's fitted range (0.47-0.65)
+constexpr double kDefaultPhiDilute = 0.25;
+
 /// The migration's particle pressure is the law's P times s(phi), which
 /// takes it to zero with phi: the Ness & Sun P is fitted at phi 0.47-0.65
 /// and its hard branch, a (phiC - phi)^-2 divergence, is not zero at phi = 0
@@ -42,9 +47,11 @@ inline double hindrance(Hindrance h, double phi, double n, double phiMax) noexce
 /// stresses of a dilute suspension come from pair interactions and go as
 /// phi^2 (the Morris & Boulay 1999 normal viscosity, K phi^2 (1 -
 /// phi/phim)^-2, has the same divergence), so below phiDilute the factor is
-/// the smooth step s = t^2 (3 - 2t), t = phi/phiDilute: s ~ 3 t^2 at low phi,
-/// s = 1 with zero slope at phiDilute, and exactly 1 above it (the law as
-/// fitted). phiDilute = 0: the law's P at every phi.
+/// the smooth step s = t^2 (6 - 8t + 3t^2), t = phi/phiDilute: s ~ 6 t^2 at
+/// low phi, rising monotonically (s' = 12 t (1 - t)^2) to s = 1 with zero
+/// first and second derivatives at phiDilute (so that the semi-analytic
+/// profiles' quadratures and Newton's slopes see no kink), and exactly 1
+/// above it (the law as fitted). phiDilute = 0: the law's P at every phi.
 struct DiluteFactor {
   double value = 1.0;  ///< s(phi)
   double slope = 0.0;  ///< ds/dphi
@@ -58,8 +65,8 @@ inline DiluteFactor dilutePressureFactor(double phi, double phiDilute) noexcept 
     return s;
   }
   const double t = phi / phiDilute;
-  s.value = t * t * (3.0 - 2.0 * t);
-  s.slope = 6.0 * t * (1.0 - t) / phiDilute;
+  s.value = t * t * (6.0 + t * (3.0 * t - 8.0));
+  s.slope = 12.0 * t * (1.0 - t) * (1.0 - t) / phiDilute;
   return s;
 }
 

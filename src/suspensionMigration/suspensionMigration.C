@@ -163,7 +163,8 @@ void Foam::functionObjects::suspensionMigration::checkCase() const
         FatalIOErrorInFunction(e ? e->stream() : dict_)
             << "phiDilute " << phiDilute_ << " in " << dict_.name()
             << " is not below the law's phiC = " << phiC << nl
-            << "    Allowed: 0 <= phiDilute < phiC (default 0.25; below it the"
+            << "    Allowed: 0 <= phiDilute < phiC (default "
+            << suspension::kDefaultPhiDilute << "; below it the"
             << " migration's particle pressure goes to zero with phi)" << nl
             << exit(FatalIOError);
     }
@@ -243,7 +244,7 @@ Foam::functionObjects::suspensionMigration::suspensionMigration
     tolerance_(1e-9),
     maxDeltaPhi_(0.02),
     deltaT_(0),
-    phiDilute_(0.25),
+    phiDilute_(suspension::kDefaultPhiDilute),
     solidVolume0_(-1),
     netInflow_(0),
     throughput_(0)
@@ -309,7 +310,10 @@ bool Foam::functionObjects::suspensionMigration::read(const dictionary& dict)
     tolerance_ = readBounded(dict, "tolerance", 1e-9, 0, 1, true, false);
     maxDeltaPhi_ = readBounded(dict, "maxDeltaPhi", 0.02, 0, 1, true, false);
     deltaT_ = readBounded(dict, "deltaT", 0, 0, VGREAT, false, false);
-    phiDilute_ = readBounded(dict, "phiDilute", 0.25, 0, 1, false, true);
+    phiDilute_ = readBounded
+    (
+        dict, "phiDilute", suspension::kDefaultPhiDilute, 0, 1, false, true
+    );
 
     const word h(dict.getOrDefault<word>("hindrance", "RichardsonZaki"));
     if (h == "RichardsonZaki")
@@ -378,31 +382,24 @@ bool Foam::functionObjects::suspensionMigration::read(const dictionary& dict)
 }
 
 
-bool Foam::functionObjects::suspensionMigration::execute()
+// * * * * * * * * * * * * * * The steps of a call  * * * * * * * * * * * * //
+
+Foam::IOobject Foam::functionObjects::suspensionMigration::scratch
+(
+    const word& n
+) const
 {
-    const viscosityModels::NessSun& law = model();
-    checkSameField(law);
-    volScalarField& alpha = lookupObjectRef<volScalarField>(phiFieldName_);
-    const volVectorField& U = lookupObject<volVectorField>("U");
+    return IOobject
+    (
+        n, time_.timeName(), mesh_, IOobject::NO_READ, IOobject::NO_WRITE,
+        false
+    );
+}
 
-    if (solidVolume0_ < 0)
-    {
-        checkBelowPhiMax(alpha);
-        solidVolume0_ = gSum(alpha.primitiveField()*mesh_.V().field());
-        netInflow_ = 0;
-        throughput_ = 0;
-    }
 
-    auto scratch = [&](const word& n)
-    {
-        return IOobject
-        (
-            n, time_.timeName(), mesh_, IOobject::NO_READ,
-            IOobject::NO_WRITE, false
-        );
-    };
-    const word calc(calculatedFvPatchScalarField::typeName);
-
+Foam::tmp<Foam::surfaceScalarField>
+Foam::functionObjects::suspensionMigration::flowFlux() const
+{
     // The flow's volume flux, with the two sides of each cyclic pair made
     // exact opposites (their antisymmetric part). A flow solver leaves them
     // opposite only to its tolerance (1.6e-11 of the azimuthal flux through
@@ -410,10 +407,15 @@ bool Foam::functionObjects::suspensionMigration::execute()
     // strong flow crosses the pair that mismatch, times phi, is a source of
     // solid: 1e-10 of the solid volume per step there. Internal and
     // processor faces carry one flux for both cells and conserve as they are.
-    surfaceScalarField F
+    tmp<surfaceScalarField> tF
     (
-        scratch("migrationVolumeFlux"), lookupObject<surfaceScalarField>("phi")
+        new surfaceScalarField
+        (
+            scratch("migrationVolumeFlux"),
+            lookupObject<surfaceScalarField>("phi")
+        )
     );
+    surfaceScalarField& F = tF.ref();
     forAll(mesh_.boundary(), patchi)
     {
         if (isA<cyclicFvPatch>(mesh_.boundary()[patchi]))
@@ -430,96 +432,139 @@ bool Foam::functionObjects::suspensionMigration::execute()
             }
         }
     }
+    return tF;
+}
 
-    // A = 3 Q/(1 + lambda2 + lambda3) of the local shear frame (U is fixed
-    // over the step)
-    volSymmTensorField A
+
+Foam::tmp<Foam::volSymmTensorField>
+Foam::functionObjects::suspensionMigration::anisotropy
+(
+    const volVectorField& U
+) const
+{
+    // A = 3 Q/(1 + lambda2 + lambda3) of the local shear frame
+    tmp<volSymmTensorField> tA
     (
-        scratch("migrationAnisotropy"), mesh_,
-        dimensionedSymmTensor(dimless, Zero), calc
+        new volSymmTensorField
+        (
+            scratch("migrationAnisotropy"), mesh_,
+            dimensionedSymmTensor(dimless, Zero),
+            calculatedFvPatchScalarField::typeName
+        )
     );
+    volSymmTensorField& A = tA.ref();
+    const tmp<volTensorField> tgradU(fvc::grad(U));
+    const volTensorField& gradU = tgradU();
+    forAll(A, celli)
     {
-        const tmp<volTensorField> tgradU(fvc::grad(U));
-        const volTensorField& gradU = tgradU();
-        forAll(A, celli)
-        {
-            const tensor& T = gradU[celli];  // T_ij = d_i U_j = L_ji
-            const suspension::Mat L
-            {{
-                {{T.xx(), T.yx(), T.zx()}},
-                {{T.xy(), T.yy(), T.zy()}},
-                {{T.xz(), T.yz(), T.zz()}}
-            }};
-            const suspension::Mat a = suspension::normalisedAnisotropy
-            (
-                suspension::shearFrame(L), lambda2_, lambda3_
-            );
-            A[celli] = symmTensor
-            (
-                a[0][0], a[0][1], a[0][2], a[1][1], a[1][2], a[2][2]
-            );
-        }
-        forAll(A.boundaryField(), patchi)
-        {
-            fvPatchSymmTensorField& Ap = A.boundaryFieldRef()[patchi];
-            Ap = Ap.patchInternalField();
-        }
-        A.correctBoundaryConditions();
+        const tensor& T = gradU[celli];  // T_ij = d_i U_j = L_ji
+        const suspension::Mat L
+        {{
+            {{T.xx(), T.yx(), T.zx()}},
+            {{T.xy(), T.yy(), T.zy()}},
+            {{T.xz(), T.yz(), T.zz()}}
+        }};
+        const suspension::Mat a = suspension::normalisedAnisotropy
+        (
+            suspension::shearFrame(L), lambda2_, lambda3_
+        );
+        A[celli] = symmTensor
+        (
+            a[0][0], a[0][1], a[0][2], a[1][1], a[1][2], a[2][2]
+        );
     }
-    const surfaceVectorField nHat(mesh_.Sf()/mesh_.magSf());
-    const surfaceSymmTensorField Af(linearInterpolate(A));
-    // the flow's strain rate, once for all the Newton iterations
-    const tmp<volScalarField> tStrainRate(law.strainRate());
-    const volScalarField& strainRate = tStrainRate();
-    const surfaceVectorField ASf(mesh_.Sf() & Af);
-    const surfaceScalarField ASn(ASf & nHat);  // n.A.n |S|
-    const surfaceScalarField divAS(linearInterpolate(fvc::surfaceIntegrate(ASf)) & mesh_.Sf());
+    forAll(A.boundaryField(), patchi)
+    {
+        fvPatchSymmTensorField& Ap = A.boundaryFieldRef()[patchi];
+        Ap = Ap.patchInternalField();
+    }
+    A.correctBoundaryConditions();
+    return tA;
+}
 
-    const scalar a = 0.5*law.law().material().d;
-    const dimensionedScalar mobility
+
+Foam::functionObjects::suspensionMigration::Frame::Frame
+(
+    const suspensionMigration& owner,
+    const viscosityModels::NessSun& law,
+    const volVectorField& U
+)
+:
+    law(law),
+    F(owner.flowFlux()),
+    A(owner.anisotropy(U)),
+    nHat(owner.mesh_.Sf()/owner.mesh_.magSf()),
+    ASf(owner.mesh_.Sf() & linearInterpolate(A)),
+    ASn(ASf & nHat),
+    divAS(linearInterpolate(fvc::surfaceIntegrate(ASf)) & owner.mesh_.Sf()),
+    strainRate(law.strainRate()),
+    mobility
     (
         "mobility", dimVolume*dimTime/dimMass,
-        2*a*a/(9*law.law().material().etaF)
-    );
-    auto fOf = [&](const scalar p)
-    {
-        return suspension::hindrance
-        (
-            hindrance_, p, hindranceExponent_, phiMax_
-        );
-    };
+        2*sqr(0.5*law.law().material().d)/(9*law.law().material().etaF)
+    ),
+    phiC(law.law().coefficients().phiC)
+{}
 
-    volScalarField P
-    (
-        scratch("migrationPressure"), mesh_,
-        dimensionedScalar(dimPressure, Zero), calc
-    );
-    volScalarField dPdPhi
-    (
-        scratch("migrationPressureSlope"), mesh_,
-        dimensionedScalar(dimPressure, Zero), calc
-    );
-    volScalarField f
-    (
-        scratch("migrationHindrance"), mesh_,
-        dimensionedScalar(dimless, Zero), calc
-    );
-    surfaceScalarField J
-    (
-        scratch("migrationFlux"),
-        mesh_, dimensionedScalar(dimVolume/dimTime, Zero)
-    );
-    surfaceScalarField K
-    (
-        scratch("Kmigration"),
-        mesh_, dimensionedScalar(dimArea/dimTime, Zero)
-    );
 
-    // The migration flux j_f [m3/s] at the current alpha (the strain rate of
-    // the flow just solved), and K_f = M_f n.A_f.n of its normal part
-    // -K_f snGrad(P) |S_f|
-    // The migration's pressure: the law's, taken to zero with phi below
-    // phiDilute (MigrationLaw.hpp), and its slope by the product rule
+Foam::functionObjects::suspensionMigration::Iterate::Iterate
+(
+    const suspensionMigration& owner
+)
+:
+    P
+    (
+        owner.scratch("migrationPressure"), owner.mesh_,
+        dimensionedScalar(dimPressure, Zero),
+        calculatedFvPatchScalarField::typeName
+    ),
+    dPdPhi
+    (
+        owner.scratch("migrationPressureSlope"), owner.mesh_,
+        dimensionedScalar(dimPressure, Zero),
+        calculatedFvPatchScalarField::typeName
+    ),
+    f
+    (
+        owner.scratch("migrationHindrance"), owner.mesh_,
+        dimensionedScalar(dimless, Zero),
+        calculatedFvPatchScalarField::typeName
+    ),
+    J
+    (
+        owner.scratch("migrationFlux"), owner.mesh_,
+        dimensionedScalar(dimVolume/dimTime, Zero)
+    ),
+    K
+    (
+        owner.scratch("Kmigration"), owner.mesh_,
+        dimensionedScalar(dimArea/dimTime, Zero)
+    )
+{}
+
+
+Foam::scalar Foam::functionObjects::suspensionMigration::migrationPressure
+(
+    const viscosityModels::NessSun& law,
+    const scalar phi,
+    const scalar gd
+) const
+{
+    return suspension::dilutePressureFactor(phi, phiDilute_).value
+        *law.particlePressure(phi, gd);
+}
+
+
+void Foam::functionObjects::suspensionMigration::migrationFluxes
+(
+    const Frame& fr,
+    const volScalarField& alpha,
+    Iterate& it
+) const
+{
+    // P and dP/dphi: the law's, taken to zero with phi below phiDilute
+    // (MigrationLaw.hpp), the slope by the product rule
+    fr.law.particlePressure(it.P, it.dPdPhi, fr.strainRate());
     auto toDilute = [&](const scalar phi, scalar& p, scalar& dp)
     {
         const suspension::DiluteFactor d =
@@ -527,343 +572,341 @@ bool Foam::functionObjects::suspensionMigration::execute()
         dp = d.value*dp + d.slope*p;
         p *= d.value;
     };
-    auto migrationPressure = [&](const scalar phi, const scalar gd)
+    auto hindrance = [&](const scalar phi)
     {
-        return suspension::dilutePressureFactor(phi, phiDilute_).value
-            *law.particlePressure(phi, gd);
-    };
-    auto fluxes = [&]()
-    {
-        law.particlePressure(P, dPdPhi, strainRate);
-        forAll(P, celli)
-        {
-            toDilute(alpha[celli], P[celli], dPdPhi[celli]);
-        }
-        forAll(P.boundaryField(), patchi)
-        {
-            const fvPatchScalarField& ap = alpha.boundaryField()[patchi];
-            fvPatchScalarField& Pp = P.boundaryFieldRef()[patchi];
-            fvPatchScalarField& dPp = dPdPhi.boundaryFieldRef()[patchi];
-            forAll(ap, facei)
-            {
-                toDilute(ap[facei], Pp[facei], dPp[facei]);
-            }
-        }
-        P.correctBoundaryConditions();
-        dPdPhi.correctBoundaryConditions();
-        forAll(f, celli)
-        {
-            f[celli] = fOf(alpha[celli]);
-        }
-        forAll(f.boundaryField(), patchi)
-        {
-            fvPatchScalarField& fp = f.boundaryFieldRef()[patchi];
-            const fvPatchScalarField& ap = alpha.boundaryField()[patchi];
-            forAll(fp, facei)
-            {
-                fp[facei] = fOf(ap[facei]);
-            }
-        }
-        f.correctBoundaryConditions();
-
-        const surfaceScalarField Mf(mobility*linearInterpolate(f));
-        J = -Mf*
+        return suspension::hindrance
         (
-            ASn*fvc::snGrad(P)
-          + ((ASf - ASn*nHat) & linearInterpolate(fvc::grad(P)))
-          + linearInterpolate(P)*divAS
+            hindrance_, phi, hindranceExponent_, phiMax_
         );
-        // in m2/s per Pa of P', which the Jacobian multiplies in as numbers
-        K = Mf*(ASn/mesh_.magSf())*dimensionedScalar("perPa", dimPressure, 1);
-        // no particle flux through walls, inlets or outlets (coupled
-        // patches carry theirs)
-        forAll(J.boundaryField(), patchi)
-        {
-            if (!J.boundaryField()[patchi].coupled())
-            {
-                J.boundaryFieldRef()[patchi] = 0;
-                K.boundaryFieldRef()[patchi] = 0;
-            }
-        }
     };
+    forAll(it.P, celli)
+    {
+        toDilute(alpha[celli], it.P[celli], it.dPdPhi[celli]);
+        it.f[celli] = hindrance(alpha[celli]);
+    }
+    forAll(it.P.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& ap = alpha.boundaryField()[patchi];
+        fvPatchScalarField& Pp = it.P.boundaryFieldRef()[patchi];
+        fvPatchScalarField& dPp = it.dPdPhi.boundaryFieldRef()[patchi];
+        fvPatchScalarField& fp = it.f.boundaryFieldRef()[patchi];
+        forAll(ap, facei)
+        {
+            toDilute(ap[facei], Pp[facei], dPp[facei]);
+            fp[facei] = hindrance(ap[facei]);
+        }
+    }
+    it.P.correctBoundaryConditions();
+    it.dPdPhi.correctBoundaryConditions();
+    it.f.correctBoundaryConditions();
 
+    // j_f = -M_f [(n.A_f.n) snGrad(P) |S_f| + (tangential part of A_f S_f).
+    // grad(P)_f + P_f div(A)_f . S_f], and K_f = M_f n.A_f.n of its normal
+    // part -K_f snGrad(P) |S_f| (in m2/s per Pa of P', which the Jacobian
+    // multiplies in as numbers)
+    const surfaceScalarField Mf(fr.mobility*linearInterpolate(it.f));
+    it.J = -Mf*
+    (
+        fr.ASn*fvc::snGrad(it.P)
+      + ((fr.ASf - fr.ASn*fr.nHat) & linearInterpolate(fvc::grad(it.P)))
+      + linearInterpolate(it.P)*fr.divAS
+    );
+    it.K = Mf*(fr.ASn/mesh_.magSf())
+        *dimensionedScalar("perPa", dimPressure, 1);
+    // no particle flux through walls, inlets or outlets (coupled patches
+    // carry theirs)
+    forAll(it.J.boundaryField(), patchi)
+    {
+        if (!it.J.boundaryField()[patchi].coupled())
+        {
+            it.J.boundaryFieldRef()[patchi] = 0;
+            it.K.boundaryFieldRef()[patchi] = 0;
+        }
+    }
+}
+
+
+Foam::tmp<Foam::fvScalarMatrix>
+Foam::functionObjects::suspensionMigration::pressureJacobian
+(
+    const Iterate& it,
+    volScalarField& dAlpha
+) const
+{
+    // -div(j) linearised: laplacian(K, P' dAlpha) with P' = dP/dphi in each
+    // cell, the exact Jacobian of the normal flux K_f (P_N - P_P)|S_f|/d,
+    // assembled as fvm::laplacian with its columns scaled by P'
+    tmp<fvScalarMatrix> tjac
+    (
+        fvm::laplacian(it.K, dAlpha, "laplacian(Kmigration,dAlpha)")
+    );
+    fvScalarMatrix& jac = tjac.ref();
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    const scalarField& dP = it.dPdPhi.primitiveField();
+    scalarField& lower = jac.lower();  // first: a copy of upper
+    scalarField& upper = jac.upper();
+    forAll(upper, facei)
+    {
+        upper[facei] *= dP[nei[facei]];
+        lower[facei] *= dP[own[facei]];
+    }
+    jac.diag() *= dP;
+    forAll(mesh_.boundary(), patchi)
+    {
+        const labelUList& fc = mesh_.boundary()[patchi].faceCells();
+        scalarField& ic = jac.internalCoeffs()[patchi];
+        scalarField& bc = jac.boundaryCoeffs()[patchi];
+        const fvPatchScalarField& dPp = it.dPdPhi.boundaryField()[patchi];
+        const scalarField dPn
+        (
+            dPp.coupled() ? dPp.patchNeighbourField() : tmp<scalarField>(dPp)
+        );
+        forAll(ic, i)
+        {
+            ic[i] *= dP[fc[i]];
+            bc[i] *= dPn[i];
+        }
+    }
+    return tjac;
+}
+
+
+Foam::scalar Foam::functionObjects::suspensionMigration::limitedValue
+(
+    const Frame& fr,
+    const Iterate& it,
+    const label celli,
+    const scalar old,
+    scalar v,
+    bool& pLimited
+) const
+{
+    // An intermediate iterate, cell by cell: by maxDeltaPhi; not from above
+    // phiC to below it (PQS ~ x^(2/3) is concave with an unbounded slope at
+    // phiC, and the branch below is far flatter) unless within the
+    // tolerance of phiC (where the root lies just below phiC the approach, a
+    // tenth of the way per iteration, would otherwise keep the change above
+    // the tolerance); not below zero (the Newton model's P + P' dPhi of a
+    // pressure ~ phi^2 goes negative before phi does)
+    pLimited = false;
+    v = min(max(v, old - maxDeltaPhi_), old + maxDeltaPhi_);
+    if (old > fr.phiC + tolerance_ && v < fr.phiC)
+    {
+        v = fr.phiC + 0.1*(old - fr.phiC);
+    }
+    if (v < 0)
+    {
+        v = 0.5*old;
+    }
+    // the step in P: where the law's P at the new phi has gone more than
+    // twice as far as the Newton model's P + P' dPhi (a kink or the steep
+    // PQS just above phiC crossed on a small slope), the step ends where
+    // the law reaches the model's P instead (bisection; P is monotone in
+    // phi along the step)
+    const scalar gd = fr.strainRate()[celli];
+    const scalar p0 = it.P[celli];
+    const scalar target = p0 + it.dPdPhi[celli]*(v - old);
+    const scalar pv = migrationPressure(fr.law, v, gd);
+    if ((pv - p0)*(target - p0) > 0 && mag(pv - p0) > 2*mag(target - p0))
+    {
+        scalar lo = old, hi = v;
+        for (label k = 0; k < 60; ++k)
+        {
+            const scalar mid = 0.5*(lo + hi);
+            const scalar pm = migrationPressure(fr.law, mid, gd);
+            ((pm - target)*(target - p0) < 0 ? lo : hi) = mid;
+            if (mag(hi - lo) < 1e-3*tolerance_) break;
+        }
+        v = hi;
+        pLimited = true;
+    }
+    return v;
+}
+
+
+Foam::scalar Foam::functionObjects::suspensionMigration::eulerStep
+(
+    const Frame& fr,
+    Iterate& it,
+    const scalar dt,
+    volScalarField& alpha,
+    volScalarField& dAlpha,
+    const fv::convectionScheme<scalar>& upwind,
+    label& iter,
+    label& roundedOff
+) const
+{
     // Implicit Euler, solved by Newton iterations on the fixed-rate problem
     // for the change dAlpha of each iteration:
     //   dAlpha/dt + div(F dAlpha) - laplacian(K, P' dAlpha)
     //       = -(alphaK - alpha0)/dt - div(F alphaK) - div(j(alphaK))
-    // with P' = dP/dphi in each cell: the laplacian is the exact Jacobian of
-    // the normal flux K_f (P_N - P_P)|S_f|/d (assembled as fvm::laplacian
-    // with its columns scaled by P'), the convection's is upwind. Every
-    // solve conserves the solid volume whatever alphaK is, so the iterates
-    // in between may be limited cell by cell: by maxDeltaPhi, and so that a
-    // cell above phiC does not jump below it (PQS ~ x^(2/3) is concave with
-    // an unbounded slope at phiC, and the branch below is far flatter),
-    // unless it is within the tolerance of phiC: where the root lies just
-    // below phiC the limiter's approach, a tenth of the way per iteration,
-    // would otherwise keep the change above the tolerance. The last iterate
-    // is an unlimited solve.
-    const scalar phiC = law.law().coefficients().phiC;
-    volScalarField dAlpha("dAlpha", alpha);
-    const word lapScheme("laplacian(Kmigration,dAlpha)");
+    // (the convection's Jacobian upwind). Every solve conserves the solid
+    // volume whatever alphaK is, so the iterates in between may be limited
+    // cell by cell (limitedValue); the last iterate is an unlimited solve.
+    // A clear cell (P = P' = 0: no flux leaves it) can end a little below
+    // zero: by the linear solver's round-off, or by what Newton has not
+    // converged (below tolerance; with tolerance 1e-9, -1e-12 where a front
+    // fills a clear channel). Within the tolerance it is zero.
     const word divScheme("div(phi," + phiFieldName_ + ")");
-    IStringStream upwindStream("Gauss upwind");
-    const tmp<fv::convectionScheme<scalar>> upwind
-    (
-        fv::convectionScheme<scalar>::New(mesh_, F, upwindStream)
-    );
-    // One implicit Euler step of dt from the current alpha; returns the last
-    // Newton change
-    label iter = 0;
-    // A clear cell (P = P' = 0: no flux leaves it) can end a call a little
-    // below zero: by the linear solver's round-off, or by what Newton has
-    // not converged (below tolerance; with tolerance 1e-9, -1e-12 where a
-    // front fills a clear channel). Within the call's tolerance it is zero.
-    const scalar roundOff = tolerance_;
-    label roundedOff = 0;
-    auto eulerStep = [&](const scalar dt)
+    const dimensionedScalar rDeltaT("rDeltaT", dimless/dimTime, 1.0/dt);
+    const volScalarField alpha0("alpha0", alpha);
+    iter = 0;
+    scalar change = GREAT;
+    while (iter < nCorrectors_)
     {
-        const dimensionedScalar rDeltaT("rDeltaT", dimless/dimTime, 1.0/dt);
-        const volScalarField alpha0("alpha0", alpha);
-        iter = 0;
-        scalar change = GREAT;
-        while (iter < nCorrectors_)
-        {
-            ++iter;
-            fluxes();
-            const volScalarField alphaK("alphaK", alpha);
-            dAlpha.primitiveFieldRef() = 0;
-            dAlpha.correctBoundaryConditions();
+        ++iter;
+        migrationFluxes(fr, alpha, it);
+        const volScalarField alphaK("alphaK", alpha);
+        dAlpha.primitiveFieldRef() = 0;
+        dAlpha.correctBoundaryConditions();
 
-            fvScalarMatrix jac(fvm::laplacian(K, dAlpha, lapScheme));
-            {
-                const labelUList& own = mesh_.owner();
-                const labelUList& nei = mesh_.neighbour();
-                const scalarField& dP = dPdPhi.primitiveField();
-                scalarField& lower = jac.lower();  // first: a copy of upper
-                scalarField& upper = jac.upper();
-                forAll(upper, facei)
-                {
-                    upper[facei] *= dP[nei[facei]];
-                    lower[facei] *= dP[own[facei]];
-                }
-                jac.diag() *= dP;
-                forAll(mesh_.boundary(), patchi)
-                {
-                    const labelUList& fc = mesh_.boundary()[patchi].faceCells();
-                    scalarField& ic = jac.internalCoeffs()[patchi];
-                    scalarField& bc = jac.boundaryCoeffs()[patchi];
-                    const fvPatchScalarField& dPp = dPdPhi.boundaryField()[patchi];
-                    const scalarField dPn
-                    (
-                        dPp.coupled() ? dPp.patchNeighbourField() : tmp<scalarField>(dPp)
-                    );
-                    forAll(ic, i)
-                    {
-                        ic[i] *= dP[fc[i]];
-                        bc[i] *= dPn[i];
-                    }
-                }
-            }
-
-            fvScalarMatrix eqn
-            (
-                fvm::Sp(rDeltaT, dAlpha)
-              + upwind().fvmDiv(F, dAlpha)
-              - jac
-             ==
-              - rDeltaT*(alphaK - alpha0)
-              - fvc::div(F, alphaK, divScheme)
-              - fvc::div(J)
-            );
-            // The change of a boundary value is the linear part of alpha's
-            // condition on it (fixedValue: none, zeroGradient: the cell's,
-            // inletOutlet and mixed: the cell's times 1 - valueFraction):
-            // dAlpha carries alpha's conditions, whose constant parts (an
-            // inlet's phi) the residual holds already, so they are taken
-            // out of the Jacobian; else each iteration would add an inflow
-            // of solid once more. Coupled patches keep their neighbours.
-            forAll(mesh_.boundary(), patchi)
-            {
-                if (!mesh_.boundary()[patchi].coupled())
-                {
-                    eqn.boundaryCoeffs()[patchi] = Zero;
-                }
-            }
-            eqn.solve(mesh_.solverDict(phiFieldName_));
-
-            change = gMax(mag(dAlpha.primitiveField())());
-            if (debug)
-            {
-                // where the largest change is (DebugSwitches
-                // { suspensionMigration 1; } in controlDict; serial cells)
-                label worst = 0;
-                forAll(dAlpha, celli)
-                {
-                    if (mag(dAlpha[celli]) > mag(dAlpha[worst])) worst = celli;
-                }
-                Info<< "    Newton " << iter << ": change " << change
-                    << " at cell " << worst << " (" << phiFieldName_ << " "
-                    << alphaK[worst] << ", P " << P[worst] << ", dP/dphi "
-                    << dPdPhi[worst] << ")" << endl;
-            }
-            scalarField& aI = alpha.primitiveFieldRef();
-            const bool last = change <= tolerance_ || iter == nCorrectors_;
-            label pLimited = 0;
-            roundedOff = 0;
-            forAll(aI, celli)
-            {
-                const scalar old = alphaK[celli];
-                scalar v = old + dAlpha[celli];
-                if (!last)
-                {
-                    v = min(max(v, old - maxDeltaPhi_), old + maxDeltaPhi_);
-                    if (old > phiC + tolerance_ && v < phiC)
-                    {
-                        v = phiC + 0.1*(old - phiC);
-                    }
-                    // nor below zero (the Newton model's P + P' dPhi of a
-                    // pressure ~ phi^2 goes negative before phi does)
-                    if (v < 0)
-                    {
-                        v = 0.5*old;
-                    }
-                    // the step in P: where the law's P at the new phi has
-                    // gone more than twice as far as the Newton model's
-                    // P + P' dPhi (a kink or the steep PQS just above phiC
-                    // crossed on a small slope), the step ends where the
-                    // law reaches the model's P instead (bisection; P is
-                    // monotone in phi along the step)
-                    const scalar p0 = P[celli];
-                    const scalar target = p0 + dPdPhi[celli]*(v - old);
-                    const scalar pv =
-                        migrationPressure(v, strainRate[celli]);
-                    if
-                    (
-                        (pv - p0)*(target - p0) > 0
-                     && mag(pv - p0) > 2*mag(target - p0)
-                    )
-                    {
-                        scalar lo = old, hi = v;
-                        for (label k = 0; k < 60; ++k)
-                        {
-                            const scalar mid = 0.5*(lo + hi);
-                            const scalar pm =
-                                migrationPressure(mid, strainRate[celli]);
-                            ((pm - target)*(target - p0) < 0 ? lo : hi) = mid;
-                            if (mag(hi - lo) < 1e-3*tolerance_) break;
-                        }
-                        v = hi;
-                        ++pLimited;
-                    }
-                }
-                else if (v < 0 && v >= -roundOff)
-                {
-                    // zero within the call's tolerance (above); the
-                    // volume is in the call's balance
-                    v = 0;
-                    ++roundedOff;
-                }
-                aI[celli] = v;
-            }
-            if (debug)
-            {
-                Info<< "    cells whose step the law's P limited: "
-                    << returnReduce(pLimited, sumOp<label>()) << endl;
-            }
-            alpha.correctBoundaryConditions();
-            if (last)
-            {
-                break;
-            }
-        }
-        return change;
-    };
-
-    // Where Newton does not converge in nCorrectors (a cell crossing phiC,
-    // a jump of the flow), the step is redone as 2, 4, ... 16 steps; every
-    // piece conserves the solid volume
-    // The solid a step of dt carries through the open boundaries, in and
-    // out [m3]: the convective flux of the boundary value at the step's end
-    // (implicit Euler), as the residual holds it
-    auto throughBoundaries = [&](const scalar dt, scalar& in, scalar& out)
-    {
+        fvScalarMatrix eqn
+        (
+            fvm::Sp(rDeltaT, dAlpha)
+          + upwind.fvmDiv(fr.F, dAlpha)
+          - pressureJacobian(it, dAlpha)
+         ==
+          - rDeltaT*(alphaK - alpha0)
+          - fvc::div(fr.F, alphaK, divScheme)
+          - fvc::div(it.J)
+        );
+        // The change of a boundary value is the linear part of alpha's
+        // condition on it (fixedValue: none, zeroGradient: the cell's,
+        // inletOutlet and mixed: the cell's times 1 - valueFraction): dAlpha
+        // carries alpha's conditions, whose constant parts (an inlet's phi)
+        // the residual holds already, so they are taken out of the
+        // Jacobian; else each iteration would add an inflow of solid once
+        // more. Coupled patches keep their neighbours.
         forAll(mesh_.boundary(), patchi)
         {
-            if (mesh_.boundary()[patchi].coupled()) continue;
-            const scalarField& Fp = F.boundaryField()[patchi];
-            const scalarField& ap = alpha.boundaryField()[patchi];
-            forAll(Fp, facei)
+            if (!mesh_.boundary()[patchi].coupled())
             {
-                const scalar q = dt*Fp[facei]*ap[facei];
-                (q > 0 ? out : in) += mag(q);
+                eqn.boundaryCoeffs()[patchi] = Zero;
             }
         }
-    };
-    const scalar dtCall = deltaT_ > 0 ? deltaT_ : time_.deltaTValue();
-    const volScalarField alphaStart("alphaStart", alpha);
-    const scalar solidStart = gSum(alpha.primitiveField()*mesh_.V().field());
-    label pieces = 1;
-    scalar change = GREAT;
-    scalar solidIn = 0, solidOut = 0;
-    for (;;)
-    {
-        solidIn = solidOut = 0;
-        for (label k = 0; k < pieces; ++k)
+        eqn.solve(mesh_.solverDict(phiFieldName_));
+
+        change = gMax(mag(dAlpha.primitiveField())());
+        if (debug)
         {
-            change = eulerStep(dtCall/pieces);
-            if (change > tolerance_)
+            // where the largest change is (DebugSwitches
+            // { suspensionMigration 1; } in controlDict; serial cells)
+            label worst = 0;
+            forAll(dAlpha, celli)
             {
-                break;
+                if (mag(dAlpha[celli]) > mag(dAlpha[worst])) worst = celli;
             }
-            throughBoundaries(dtCall/pieces, solidIn, solidOut);
+            Info<< "    Newton " << iter << ": change " << change
+                << " at cell " << worst << " (" << phiFieldName_ << " "
+                << alphaK[worst] << ", P " << it.P[worst] << ", dP/dphi "
+                << it.dPdPhi[worst] << ")" << endl;
         }
-        if (change <= tolerance_ || pieces >= 16)
+        scalarField& aI = alpha.primitiveFieldRef();
+        const bool last = change <= tolerance_ || iter == nCorrectors_;
+        label pLimited = 0;
+        roundedOff = 0;
+        forAll(aI, celli)
+        {
+            const scalar old = alphaK[celli];
+            scalar v = old + dAlpha[celli];
+            if (!last)
+            {
+                bool limited = false;
+                v = limitedValue(fr, it, celli, old, v, limited);
+                pLimited += limited;
+            }
+            else if (v < 0 && v >= -tolerance_)
+            {
+                v = 0;
+                ++roundedOff;
+            }
+            aI[celli] = v;
+        }
+        if (debug)
+        {
+            Info<< "    cells whose step the law's P limited: "
+                << returnReduce(pLimited, sumOp<label>()) << endl;
+        }
+        alpha.correctBoundaryConditions();
+        if (last)
         {
             break;
         }
-        pieces *= 2;
-        alpha = alphaStart;
-        alpha.correctBoundaryConditions();
     }
+    return change;
+}
 
+
+void Foam::functionObjects::suspensionMigration::throughBoundaries
+(
+    const surfaceScalarField& F,
+    const volScalarField& alpha,
+    const scalar dt,
+    scalar& in,
+    scalar& out
+) const
+{
+    // the solid a step of dt carries through the open boundaries [m3]: the
+    // convective flux of the boundary value at the step's end (implicit
+    // Euler), as the residual holds it
+    forAll(mesh_.boundary(), patchi)
+    {
+        if (mesh_.boundary()[patchi].coupled()) continue;
+        const scalarField& Fp = F.boundaryField()[patchi];
+        const scalarField& ap = alpha.boundaryField()[patchi];
+        forAll(Fp, facei)
+        {
+            const scalar q = dt*Fp[facei]*ap[facei];
+            (q > 0 ? out : in) += mag(q);
+        }
+    }
+}
+
+
+void Foam::functionObjects::suspensionMigration::report
+(
+    const volScalarField& alpha,
+    const CallResult& r
+)
+{
     const scalar lo = gMin(alpha.primitiveField());
     const scalar hi = gMax(alpha.primitiveField());
     const scalar solid = gSum(alpha.primitiveField()*mesh_.V().field());
-    reduce(solidIn, sumOp<scalar>());
-    reduce(solidOut, sumOp<scalar>());
-    netInflow_ += solidIn - solidOut;
-    throughput_ += solidIn + solidOut;
+    const scalar in = returnReduce(r.solidIn, sumOp<scalar>());
+    const scalar out = returnReduce(r.solidOut, sumOp<scalar>());
+    netInflow_ += in - out;
+    throughput_ += in + out;
     // the balance d/dt(solid) - (in - out): of this call relative to what
-    // crossed the boundaries (or to the solid volume in a closed case), and
-    // since the first call relative to the solid volume then (or to all that
-    // has crossed since, if larger)
-    const scalar balance = solid - solidStart - (solidIn - solidOut);
+    // crossed the boundaries, and since the first call relative to the
+    // solid volume then (or to all that has crossed since, if larger)
+    const scalar balance = solid - r.solidStart - (in - out);
     const scalar drift = solid - solidVolume0_ - netInflow_;
-    Log << type() << " " << name() << ": " << iter << " iterations"
-        << (pieces > 1 ? " in the last of " + std::to_string(pieces) + " steps" : std::string()).c_str()
-        << " (last"
-        << " change " << change << "), " << phiFieldName_ << " min " << lo
-        << " max " << hi << ", solid volume " << solid << " m3";
+    Log << type() << " " << name() << ": " << r.iterations << " iterations"
+        << (r.pieces > 1 ? " in the last of " + std::to_string(r.pieces) + " steps" : std::string()).c_str()
+        << " (last change " << r.change << "), " << phiFieldName_ << " min "
+        << lo << " max " << hi << ", solid volume " << solid << " m3";
     if (throughput_ > 0)
     {
-        Log << ", in " << solidIn << " out " << solidOut << " m3 (balance "
-            << balance/max(solidIn + solidOut, VSMALL) << ")";
+        Log << ", in " << in << " out " << out << " m3 (balance "
+            << balance/max(in + out, VSMALL) << ")";
     }
     Log << " (drift "
         << drift/max(max(solidVolume0_, throughput_), VSMALL) << ")";
-    reduce(roundedOff, sumOp<label>());
+    const label roundedOff = returnReduce(r.roundedOff, sumOp<label>());
     if (roundedOff > 0)
     {
-        Log << "; " << roundedOff << " clear cells at -" << roundOff
+        Log << "; " << roundedOff << " clear cells at -" << tolerance_
             << " (the tolerance) or less below zero set to 0";
     }
     Log << endl;
-    if (change > tolerance_)
+    if (r.change > tolerance_)
     {
         WarningInFunction
-            << type() << " " << name() << ": not converged in " << iter
-            << " iterations (change " << change << " > tolerance "
-            << tolerance_ << "): a smaller time step helps" << endl;
+            << type() << " " << name() << ": not converged in "
+            << r.iterations << " iterations (change " << r.change
+            << " > tolerance " << tolerance_ << "): a smaller time step helps"
+            << endl;
     }
     if (lo < 0 || hi >= phiMax_)
     {
@@ -872,11 +915,73 @@ bool Foam::functionObjects::suspensionMigration::execute()
             << lo << ", max " << hi << " (not clipped: a smaller time step"
             << " or a finer mesh keeps it inside)" << endl;
     }
+}
+
+
+bool Foam::functionObjects::suspensionMigration::execute()
+{
+    const viscosityModels::NessSun& law = model();
+    checkSameField(law);
+    volScalarField& alpha = lookupObjectRef<volScalarField>(phiFieldName_);
+    const volVectorField& U = lookupObject<volVectorField>("U");
+
+    if (solidVolume0_ < 0)
+    {
+        checkBelowPhiMax(alpha);
+        solidVolume0_ = gSum(alpha.primitiveField()*mesh_.V().field());
+        netInflow_ = 0;
+        throughput_ = 0;
+    }
+
+    // what the call holds fixed: the flow's flux, shear frame and strain
+    // rate, and the law
+    const Frame fr(*this, law, U);
+    Iterate it(*this);
+    volScalarField dAlpha("dAlpha", alpha);
+    IStringStream upwindStream("Gauss upwind");
+    const tmp<fv::convectionScheme<scalar>> upwind
+    (
+        fv::convectionScheme<scalar>::New(mesh_, fr.F, upwindStream)
+    );
+
+    // Where Newton does not converge in nCorrectors (a cell crossing phiC,
+    // a jump of the flow), the step is redone as 2, 4, ... 16 steps; every
+    // piece conserves the solid volume
+    const scalar dtCall = deltaT_ > 0 ? deltaT_ : time_.deltaTValue();
+    const volScalarField alphaStart("alphaStart", alpha);
+    CallResult r;
+    r.solidStart = gSum(alpha.primitiveField()*mesh_.V().field());
+    for (;;)
+    {
+        r.solidIn = r.solidOut = 0;
+        for (label k = 0; k < r.pieces; ++k)
+        {
+            r.change = eulerStep
+            (
+                fr, it, dtCall/r.pieces, alpha, dAlpha, upwind(),
+                r.iterations, r.roundedOff
+            );
+            if (r.change > tolerance_)
+            {
+                break;
+            }
+            throughBoundaries(fr.F, alpha, dtCall/r.pieces, r.solidIn, r.solidOut);
+        }
+        if (r.change <= tolerance_ || r.pieces >= 16)
+        {
+            break;
+        }
+        r.pieces *= 2;
+        alpha = alphaStart;
+        alpha.correctBoundaryConditions();
+    }
+
+    report(alpha, r);
 
     if (writeFields_)
     {
-        particleStress_.ref() = -P*A;
-        particleFlux_.ref() = fvc::reconstruct(J);
+        particleStress_.ref() = -it.P*fr.A;
+        particleFlux_.ref() = fvc::reconstruct(it.J);
     }
 
     publishState(alpha);

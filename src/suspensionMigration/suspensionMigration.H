@@ -130,6 +130,8 @@ SourceFiles
 #include "volFields.H"
 #include "surfaceFields.H"
 #include "MigrationLaw.hpp"
+#include "fvMatricesFwd.H"
+#include "convectionScheme.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -183,6 +185,129 @@ class suspensionMigration
         //- Output fields (writeFields)
         autoPtr<volSymmTensorField> particleStress_;
         autoPtr<volVectorField> particleFlux_;
+
+
+    // The steps of a call
+
+        //- What a call holds fixed over its Newton iterations: the flow's
+        //- flux (flowFlux), the shear frame's A = 3Q/(1 + lambda2 +
+        //- lambda3) and its face products, the strain rate, the mobility
+        struct Frame
+        {
+            const viscosityModels::NessSun& law;
+            const surfaceScalarField F;
+            const volSymmTensorField A;
+            const surfaceVectorField nHat;
+            const surfaceVectorField ASf;     //- S_f . A_f
+            const surfaceScalarField ASn;     //- n.A_f.n |S_f|
+            const surfaceScalarField divAS;   //- div(A)_f . S_f
+            const tmp<volScalarField> strainRate;
+            const dimensionedScalar mobility; //- 2 a^2/(9 etaF)
+            const scalar phiC;
+
+            Frame
+            (
+                const suspensionMigration& owner,
+                const viscosityModels::NessSun& law,
+                const volVectorField& U
+            );
+        };
+
+        //- What each Newton iteration computes anew at the current phi
+        struct Iterate
+        {
+            volScalarField P;        //- the migration's pressure [Pa]
+            volScalarField dPdPhi;   //- its slope [Pa]
+            volScalarField f;        //- the hindrance
+            surfaceScalarField J;    //- the migration flux [m3/s]
+            surfaceScalarField K;    //- M n.A.n of its normal part
+            explicit Iterate(const suspensionMigration& owner);
+        };
+
+        //- What a call did, for the log
+        struct CallResult
+        {
+            label iterations = 0;
+            label pieces = 1;
+            label roundedOff = 0;
+            scalar change = GREAT;
+            scalar solidStart = 0;
+            scalar solidIn = 0;
+            scalar solidOut = 0;
+        };
+
+        //- An unregistered field's IOobject at the current time
+        IOobject scratch(const word& n) const;
+
+        //- The flow's flux, the two sides of each cyclic pair made opposite
+        tmp<surfaceScalarField> flowFlux() const;
+
+        //- A of each cell's shear frame (MigrationLaw.hpp)
+        tmp<volSymmTensorField> anisotropy(const volVectorField& U) const;
+
+        //- The migration's P of one state: the law's times the dilute factor
+        scalar migrationPressure
+        (
+            const viscosityModels::NessSun& law,
+            const scalar phi,
+            const scalar gd
+        ) const;
+
+        //- P, dP/dphi, the hindrance, the flux J and K at alpha
+        void migrationFluxes
+        (
+            const Frame& fr,
+            const volScalarField& alpha,
+            Iterate& it
+        ) const;
+
+        //- The Jacobian laplacian(K, P' dAlpha) of the normal flux
+        tmp<fvScalarMatrix> pressureJacobian
+        (
+            const Iterate& it,
+            volScalarField& dAlpha
+        ) const;
+
+        //- An intermediate iterate's value in a cell, limited (maxDeltaPhi,
+        //- phiC, zero, the step in P); pLimited: the step in P limited it
+        scalar limitedValue
+        (
+            const Frame& fr,
+            const Iterate& it,
+            const label celli,
+            const scalar old,
+            scalar v,
+            bool& pLimited
+        ) const;
+
+        //- One implicit Euler step of dt by Newton iterations; returns the
+        //- last change (iter: the iterations, roundedOff: the clear cells
+        //- set to zero)
+        scalar eulerStep
+        (
+            const Frame& fr,
+            Iterate& it,
+            const scalar dt,
+            volScalarField& alpha,
+            volScalarField& dAlpha,
+            const fv::convectionScheme<scalar>& upwind,
+            label& iter,
+            label& roundedOff
+        ) const;
+
+        //- Add the solid a step of dt carries in and out through the open
+        //- boundaries [m3]
+        void throughBoundaries
+        (
+            const surfaceScalarField& F,
+            const volScalarField& alpha,
+            const scalar dt,
+            scalar& in,
+            scalar& out
+        ) const;
+
+        //- The call's log line (and the balance's bookkeeping), warnings
+        void report(const volScalarField& alpha, const CallResult& r);
 
 
     // Private Member Functions

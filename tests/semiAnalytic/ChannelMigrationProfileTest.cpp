@@ -63,3 +63,32 @@ TEST(ChannelMigrationProfile, VelocityFallsAtTheShearRate) {
   // flat across the plug
   EXPECT_NEAR(p.velocity(h - 0.5 * p.plugHalfWidth()) / p.velocity(h), 1.0, 1e-14);
 }
+
+// A dilute channel (mean 0.2): the walls go below phiDilute, where the
+// migration's P is the law's times the smooth step t^2 (6 - 8t + 3t^2), t =
+// phi/phiDilute, written out here. Every sheared point must carry that P =
+// P0, with phi > 0; with phiDilute 0 (the law's P, not zero at phi = 0) the
+// same channel has a band at phi = 0 next to the walls, where the law's P
+// already exceeds P0.
+TEST(ChannelMigrationProfile, BelowPhiDiluteThePressureGoesToZeroWithPhi) {
+  const NessSunLaw law = tutorialMaterial(1.0);
+  const double h = 5e-3, G = 0.007, pd = 0.25;
+  const ChannelMigrationProfile p(law, 0.2, G, h, pd);
+  const double P0 = p.pressure();
+  auto step = [pd](double phi) {
+    const double t = phi / pd;
+    return phi < pd ? t * t * (6 - 8 * t + 3 * t * t) : 1.0;
+  };
+  int below = 0;
+  for (int k = 0; k <= 40; ++k) {
+    const double s = h * k / 40.0;
+    if (s < p.plugHalfWidth()) continue;
+    const double phi = p.solidFraction(h - s), gd = p.shearRateAt(s);
+    EXPECT_GT(phi, 0.0) << "s " << s;
+    below += phi < pd;
+    EXPECT_NEAR(step(phi) * law.pressure(phi, gd) / P0, 1.0, 1e-8) << "s " << s << " phi " << phi;
+  }
+  EXPECT_GT(below, 5);
+  const ChannelMigrationProfile q(law, 0.2, G, h, 0.0);
+  EXPECT_EQ(q.solidFraction(0.0), 0.0);
+}

@@ -26,8 +26,13 @@ TEST(TaylorCouetteMigrationProfile, TheParticleStressIsInRadialBalance) {
       const TaylorCouetteMigrationProfile p(law, phiMean, Ri, Ro, 1.0, lambda2);
       // Sigma_rr = -lambda2 Pi, Sigma_tt = -Pi with Pi = 3P/(1 + lambda2 +
       // lambda3): d Sigma_rr/dr + (Sigma_rr - Sigma_tt)/r = 0, with P from
-      // the law at the profile's own (phi, gammaDot)
-      auto P = [&](double r) { return law.pressure(p.solidFraction(r), p.shearRateAt(r)); };
+      // the law at the profile's own (phi, gammaDot), times the migration's
+      // dilute step t^2 (6 - 8t + 3t^2), t = phi/0.25, below phi 0.25 (the
+      // inner wall of the mean-0.45 cell is there)
+      auto P = [&](double r) {
+        const double phi = p.solidFraction(r), t = phi / 0.25;
+        return (phi < 0.25 ? t * t * (6 - 8 * t + 3 * t * t) : 1.0) * law.pressure(phi, p.shearRateAt(r));
+      };
       const double edge = p.bandEdge();
       for (int k = 1; k < 20; ++k) {
         const double r = Ri + (Ro - Ri) * k / 20.0;

@@ -121,22 +121,22 @@ TEST(MigrationLaw, HindranceFunctions) {
 }
 
 // The dilute limit of the migration's pressure factor, against the smooth
-// step t^2 (3 - 2t) evaluated by hand: zero at and below phi = 0, 3 t^2
-// near zero (P ~ phi^2), exactly 1 with zero slope at and above phiDilute,
-// and 1 everywhere for phiDilute = 0 (the law's P).
+// step t^2 (6 - 8t + 3t^2) evaluated by hand: zero at and below phi = 0,
+// 6 t^2 near zero (P ~ phi^2), exactly 1 with zero slope at and above
+// phiDilute, and 1 everywhere for phiDilute = 0 (the law's P).
 TEST(MigrationLaw, DilutePressureFactor) {
   const double pd = 0.25;
   EXPECT_EQ(dilutePressureFactor(0.0, pd).value, 0.0);
   EXPECT_EQ(dilutePressureFactor(-0.1, pd).value, 0.0);
   EXPECT_EQ(dilutePressureFactor(0.0, pd).slope, 0.0);
-  // t = 0.5: 0.25 * 2 = 0.5, slope 6 * 0.5 * 0.5 / 0.25 = 6
-  EXPECT_DOUBLE_EQ(dilutePressureFactor(0.125, pd).value, 0.5);
+  // t = 0.5: 0.25 * 2.75 = 0.6875, slope 12 * 0.5 * 0.25 / 0.25 = 6
+  EXPECT_DOUBLE_EQ(dilutePressureFactor(0.125, pd).value, 0.6875);
   EXPECT_DOUBLE_EQ(dilutePressureFactor(0.125, pd).slope, 6.0);
-  // t = 0.2: 0.04 * 2.6 = 0.104, slope 6 * 0.2 * 0.8 / 0.25 = 3.84
-  EXPECT_DOUBLE_EQ(dilutePressureFactor(0.05, pd).value, 0.104);
-  EXPECT_DOUBLE_EQ(dilutePressureFactor(0.05, pd).slope, 3.84);
-  // phi^2 at low phi: the factor over 3 t^2 tends to 1
-  EXPECT_NEAR(dilutePressureFactor(1e-6, pd).value / (3.0 * 1.6e-11), 1.0, 1e-5);
+  // t = 0.2: 0.04 * 4.52 = 0.1808, slope 12 * 0.2 * 0.64 / 0.25 = 6.144
+  EXPECT_DOUBLE_EQ(dilutePressureFactor(0.05, pd).value, 0.1808);
+  EXPECT_DOUBLE_EQ(dilutePressureFactor(0.05, pd).slope, 6.144);
+  // phi^2 at low phi: the factor over 6 t^2 tends to 1
+  EXPECT_NEAR(dilutePressureFactor(1e-6, pd).value / (6.0 * 1.6e-11), 1.0, 1e-5);
   for (double phi : {0.25, 0.3, 0.45, 0.6}) {
     EXPECT_EQ(dilutePressureFactor(phi, pd).value, 1.0) << phi;
     EXPECT_EQ(dilutePressureFactor(phi, pd).slope, 0.0) << phi;
