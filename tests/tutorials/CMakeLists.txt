@@ -91,3 +91,18 @@ add_test(NAME tutorials.TaylorCouetteMigration.parallel COMMAND ${run} TaylorCou
 # beside another (two mpirun jobs on two cores poll each other to a crawl)
 set_tests_properties(tutorials.channel.parallel tutorials.channel.plugUsualRelaxationParallel tutorials.channelMigration.parallel tutorials.pipe.parallel
                      tutorials.TaylorCouetteMigration.parallel PROPERTIES PROCESSORS 2)
+
+# A tutorial option without a value, or with one that is not allowed, stops
+# the script before anything runs, naming the option, the value and what is
+# allowed (tools/TutorialFunctions optionValue). Before, -cells without a
+# value exited 1 without a word, -cells abc and -lambda2 1.5 left the reason
+# in run/*/log.*, and slumpFlow -refine 0 meshed a nan domain.
+set(expectError ${PROJECT_SOURCE_DIR}/tests/demShear/expectError)
+function(bad_option name pattern)
+  add_test(NAME tutorials.badOption.${name} COMMAND ${expectError} "${pattern}" ${run} ${ARGN})
+endfunction()
+bad_option(cellsWithoutValue "-cells needs a value: a whole number >= 1" channel -cells)
+bad_option(cellsNotANumber "-cells abc: allowed a whole number >= 1" channelMigration -cells abc)
+bad_option(lambda2AboveOne "-lambda2 1.5: allowed a number in \\(0, 1\\]" TaylorCouetteMigration -lambda2 1.5)
+bad_option(refineZero "-refine 0: allowed a number > 0" slumpFlow -refine 0)
+bad_option(verifyToleranceWord "-tol fast: allowed a number > 0 or auto" demShear -tol fast)
