@@ -6,7 +6,7 @@ add_executable(demShearTests
   state/BoxTest.cpp state/NeighbourListTest.cpp
   physics/PairForcesTest.cpp physics/ForceFieldThreadsTest.cpp
   analysis/StressTest.cpp analysis/CorrelationTest.cpp analysis/MicrostructureTest.cpp
-  io/CoefficientsFileTest.cpp io/ConfigTest.cpp
+  io/CoefficientsFileTest.cpp io/ConfigTest.cpp io/FilesTest.cpp
   SimulationTest.cpp calibration/SweepTest.cpp calibration/FitTest.cpp)
 target_include_directories(demShearTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(demShearTests PRIVATE SVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -131,3 +131,9 @@ add_test(NAME openfoam.NessSun.coefficientSourcesIncluded
 add_test(NAME openfoam.badInput.includedKeyTwice
          COMMAND ${check} --include "alphaQS 0.3,phiC 0.58,alphaQS 0.4"
                  --expect-fail "Entry 'alphaQS' is given twice in .*included.* \\(lines 2 and 4\\)" NessSun)
+# A solid fraction file that exists but is empty (a write that failed on a
+# full disk): named as such, not as a missing file
+add_test(NAME openfoam.badInput.emptySolidFractionFile
+         COMMAND ${check} --derive alpha.particles alpha.particles "s/.*//"
+                 --expect-fail "alpha.particles .*exists but has no FoamFile header \\(it is empty" NessSun
+                 "d 1e-4, rho 1000, kn 100, nuFluid 1e-4," -readAlpha)

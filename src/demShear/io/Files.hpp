@@ -27,18 +27,31 @@ inline void ensureWritableFolder(const std::string& dir) {
   std::remove(probe.c_str());
 }
 
+/// Write `path` through `body`: to path.tmp, renamed over path once it is
+/// complete. A failure (a full disk, a folder gone) throws with the system's
+/// reason and removes path.tmp; path is then the previous version, if any.
 inline void writeAtomically(const std::string& path, const std::function<void(std::ostream&)>& body,
                             bool binary = false) {
   const std::string tmp = path + ".tmp";
+  auto fail = [&](const std::string& what, int err) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(what + ": " + (err ? std::strerror(err) : "the stream failed"));
+  };
   {
+    errno = 0;
     std::ofstream out(tmp, binary ? std::ios::binary : std::ios::out);
-    if (!out) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+    if (!out) fail("cannot write " + tmp, errno);
+    errno = 0;
     body(out);
     out.flush();
-    if (!out) throw std::runtime_error("error writing " + tmp);
+    if (!out) fail("error writing " + tmp, errno);
+    out.close();
+    if (out.fail()) fail("error writing " + tmp, errno);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    fail("cannot rename " + tmp + " to " + path, err);
+  }
 }
 
 }  // namespace demShear

@@ -320,6 +320,21 @@ Foam::viscosityModels::suspensionViscosityModel::solidFraction() const
                     << ": the solid fraction must be a volScalarField" << nl
                     << exit(FatalIOError);
             }
+            // (the time folder's field searched as OpenFOAM does: this
+            // time's file, or the case's 0/ through the instance search)
+            const fileName here(io.path()/io.name());
+            if (isFile(here) || isFile(here + ".gz"))
+            {
+                FatalIOErrorInFunction(coeffs_)
+                    << "The solid fraction file " << here << " (phiField "
+                    << phiFieldName_ << " in " << coeffs_.name() << ") exists"
+                    << " but has no FoamFile header"
+                    << (fileSize(here) == 0 ? " (it is empty: a write that"
+                        " failed, e.g. on a full disk)" : "") << nl
+                    << "    Restore it (or start from another time) so that"
+                    << " it holds a volScalarField" << nl
+                    << exit(FatalIOError);
+            }
             FatalIOErrorInFunction(coeffs_)
                 << "The solid fraction field '" << phiFieldName_
                 << "' (keyword phiField in " << coeffs_.name()
