@@ -31,11 +31,13 @@ int main(int argc, char** argv) {
   long benchSteps = 2000;
   std::int64_t benchN = 2000;
   int benchRepeats = 5;
-  CLI::App* bench = app.add_subcommand("bench", "particle-steps per second, N = 2000, phi = 0.56, gammaDotHat = 1e-3, etaHat = 2.15e-3");
-  bench->add_option("--steps", benchSteps, "timed steps per case (default 2000)");
-  bench->add_option("--particles", benchN, "particles (default 2000)");
-  bench->add_option("--repeats", benchRepeats, "runs per case, the fastest reported (default 5)")
-      ->check(CLI::PositiveNumber);
+  CLI::App* bench = app.add_subcommand(
+      "bench", "particle-steps per second at demShear run's default state point (phi, rates, friction), N particles");
+  bench->add_option("--steps", benchSteps, "timed steps per case")->capture_default_str();
+  bench->add_option("--particles", benchN, "particles")->capture_default_str();
+  bench->add_option("--repeats", benchRepeats, "runs per case, the fastest reported")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
 
   SweepCommand sweepCmd;
   CLI::App* sweep = sweepCmd.add(app);

@@ -76,3 +76,7 @@ add_test(NAME demShear.badInput.verifyEmptyCoefficients
 # the paper's preset is a lubrication model: a dry run contradicts it (it
 # ran dry and its summary said preset NessSun2015)
 bad_run(presetWithoutLubrication "--no-lubrication = false contradicts --preset \"NessSun2015\", which sets lubrication = true" --preset NessSun2015 --no-lubrication)
+# demShear bench (bench/README.md's figures) in a tiny form: it runs and
+# prints every case of its table
+add_test(NAME demShear.bench.runs
+         COMMAND sh -c "out=$($0 bench --steps 20 --particles 300 --repeats 1) && echo \"$out\" && echo \"$out\" | grep -q 'lubricated explicit, 1 thread' && echo \"$out\" | grep -q 'dry, 1 thread'" ${ds})

@@ -130,12 +130,9 @@ double cacheLineRoundTrip() {
 }  // namespace
 
 int benchCommand(long benchSteps, long long benchN, int benchRepeats) {
+  // the state point is demShear run's default (RunConfig), N aside
   RunConfig c;
   c.particles = benchN;
-  c.phi = 0.56;
-  c.gammaDotHat = 1e-3;
-  c.etaHat = 2.15e-3;
-  c.friction = 1.0;
   int maxThreads = 1;
 #ifdef _OPENMP
   maxThreads = omp_get_num_procs();
@@ -171,9 +168,10 @@ int benchCommand(long benchSteps, long long benchN, int benchRepeats) {
     keepFastest(exp1, benchmark(expl, benchSteps, 1));
     keepFastest(dry1, benchmark(dry, benchSteps, 1));
   }
-  std::printf("demShear bench: N = %lld, phi = 0.56, gammaDotHat = 1e-3, etaHat = 2.15e-3, mu_p = 1, %ld steps,\n"
+  std::printf("demShear bench: N = %lld, phi = %g, gammaDotHat = %g, etaHat = %g, mu_p = %g, %ld steps,\n"
               "  fastest of %d runs per case\n",
-              static_cast<long long>(benchN), benchSteps, benchRepeats);
+              static_cast<long long>(benchN), c.phi, c.gammaDotHat, c.etaHat, c.friction, benchSteps,
+              benchRepeats);
   std::printf("  %-34s %10s %18s %14s\n", "case", "dt", "particle-steps/s", "strain/hour");
   auto line = [](const char* name, const BenchResult& r, const std::string& note) {
     std::printf("  %-34s %10.3e %18.3e %14.3g  %s\n", name, r.dt, r.particleSteps, r.strainPerHour,
