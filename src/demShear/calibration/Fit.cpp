@@ -14,7 +14,7 @@ namespace demShear {
 
 using suspension::NessSunCoefficients;
 
-std::vector<FlowPoint> readFlowCurve(const std::string& path) {
+std::vector<FlowPoint> readFlowCurve(const std::string& path, bool onePerPoint) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read " + path);
   std::string line;
@@ -67,7 +67,7 @@ std::vector<FlowPoint> readFlowCurve(const std::string& path) {
     // one row per state point (the mean over its seeds): a repeated row
     // would count as new data and shrink the fit's errors
     const auto [it, fresh] = rowOf.insert({{v[cPhi], v[cG], v[cE]}, lineNo});
-    if (!fresh)
+    if (!fresh && onePerPoint)
       throw std::runtime_error(path + ":" + std::to_string(lineNo) + ": the state point " + head[cPhi] + "=" +
                                std::to_string(v[cPhi]) + ", " + head[cG] + "=" + std::to_string(v[cG]) + ", " +
                                head[cE] + "=" + std::to_string(v[cE]) + " is already on line " +

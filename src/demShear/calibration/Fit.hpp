@@ -34,7 +34,9 @@ struct FlowPoint {
 /// contact and fluid parts of the shear stress separately (and the pressure)
 enum class Residuals { Total, Split };
 
-std::vector<FlowPoint> readFlowCurve(const std::string& csvPath);
+/// onePerPoint: refuse a state point given twice (a fit would count it as
+/// new data); tables joined from several readings (curve's ranges) may
+std::vector<FlowPoint> readFlowCurve(const std::string& csvPath, bool onePerPoint = false);
 
 /// Names of the coefficients a fit may vary
 const std::vector<std::string>& fittableCoefficients();

@@ -25,7 +25,7 @@ CLI::App* FitCommand::add(CLI::App& app) {
 }
 
 int FitCommand::execute() const {
-  const std::vector<FlowPoint> data = readFlowCurve(table);
+  const std::vector<FlowPoint> data = readFlowCurve(table, true);
   std::vector<std::string> names;
   std::stringstream ss(fitList);
   for (std::string n; std::getline(ss, n, ',');)
@@ -52,7 +52,8 @@ int FitCommand::execute() const {
 
 CLI::App* VerifyCommand::add(CLI::App& app) {
   CLI::App* verify = app.add_subcommand("verify", "compare a coefficient file with a flow-curve table; exit 1 above tolerance");
-  verify->add_option("--coeffs", coeffFile, "coefficient file (demShear fit output)")->required()->check(CLI::ExistingFile);
+  verify->add_option("--coeffs", coeffFile, "coefficient file (demShear fit output); without it, Table I")
+      ->check(CLI::ExistingFile);
   verify->add_option("--table", table, "flowcurve.csv")->required()->check(CLI::ExistingFile);
   verify->add_option("--tolerance", tolerance, "largest allowed |model/DEM - 1| of sigma and P (default 0.25)");
   return verify;
@@ -63,7 +64,9 @@ int VerifyCommand::execute() const {
     throw ConfigError("--tolerance must be a finite number >= 0, got " + std::to_string(tolerance));
   const std::vector<FlowPoint> data = readFlowCurve(table);
   std::vector<std::string> defaulted;
-  const suspension::NessSunCoefficients c = readCoefficients(coeffFile, &defaulted);
+  const suspension::NessSunCoefficients c = coeffFile.empty() ? suspension::NessSunCoefficients{}
+                                                              : readCoefficients(coeffFile, &defaulted);
+  if (coeffFile.empty()) std::printf("demShear verify: Table I's coefficients (no --coeffs)\n");
   if (!defaulted.empty()) {
     std::string keys;
     for (const std::string& k : defaulted) keys += (keys.empty() ? "" : ", ") + k;
@@ -91,14 +94,15 @@ int VerifyCommand::execute() const {
 
 CLI::App* CurveCommand::add(CLI::App& app) {
   CLI::App* curve = app.add_subcommand("curve", "the law's flow curves at the table's (phi, etaHat), as CSV blocks for plotting");
-  curve->add_option("--coeffs", coeffFile, "coefficient file")->required()->check(CLI::ExistingFile);
+  curve->add_option("--coeffs", coeffFile, "coefficient file; without it, Table I")->check(CLI::ExistingFile);
   curve->add_option("--table", table, "flowcurve.csv: which phi, etaHat and rate range")->required()->check(CLI::ExistingFile);
   return curve;
 }
 
 int CurveCommand::execute() const {
   const std::vector<FlowPoint> data = readFlowCurve(table);
-  const suspension::NessSunCoefficients c = readCoefficients(coeffFile);
+  const suspension::NessSunCoefficients c =
+      coeffFile.empty() ? suspension::NessSunCoefficients{} : readCoefficients(coeffFile);
   std::map<std::pair<double, double>, std::pair<double, double>> range;  // (phi, eta) -> rates
   for (const FlowPoint& p : data) {
     auto it = range.find({p.phi, p.etaHat});
