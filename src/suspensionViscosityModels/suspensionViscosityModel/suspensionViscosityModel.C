@@ -72,14 +72,16 @@ void Foam::checkInRange
 // * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
 
 Foam::List<Foam::fileName>
-Foam::viscosityModels::suspensionViscosityModel::includedFiles() const
+Foam::viscosityModels::suspensionViscosityModel::includedFiles
+(
+    const fileName& top
+) const
 {
     // The entries of an #include'd file carry no file name of their own, so
     // the case's dictionary file is read as text: the #include and
     // #includeIfPresent lines of the coefficients' block, in order, their
     // paths expanded ($FOAM_CASE) and taken relative to the file
     List<fileName> files;
-    const fileName top(dictionaryFile());
     if (top.empty())
     {
         return files;
@@ -123,7 +125,15 @@ void Foam::viscosityModels::suspensionViscosityModel::checkIncludedFiles() const
     // coefficients file #include'd into the block (demShear fit's output)
     // that is refused, with both lines; and each coefficient's source is
     // the last included file that sets it, else the case's file
-    for (const fileName& f : includedFiles())
+    const fileName top(dictionaryFile());
+    forAllIters(sources_, iter)
+    {
+        if (iter.val().empty())
+        {
+            iter.val() = relativeToCase(top);
+        }
+    }
+    for (const fileName& f : includedFiles(top))
     {
         if (!isFile(f)) continue;
         const std::string text(suspension::readText(f));
@@ -266,7 +276,7 @@ Foam::scalar Foam::viscosityModels::suspensionViscosityModel::readCoeff
     }
     const dimensionedScalar ds(key, dims, coeffs_);
     const scalar v = ds.value();
-    sources_.set(key, relativeToCase(dictionaryFile()));
+    sources_.set(key, string());  // from coeffs_: its file, checkIncludedFiles
     values_.set(key, v);
 
     OStringStream unit;

@@ -172,9 +172,9 @@ protected:
             return readCoeff(key, dims, lo, hi, loOpen, hiOpen, &deflt);
         }
 
-        //- Where each coefficient readCoeff read came from: the case's
-        //- file, an #include'd one (checkIncludedFiles), or "default"; and
-        //- its value
+        //- Where each coefficient readCoeff read came from: "default", or
+        //- empty (from coeffs_) until checkIncludedFiles names the file (the
+        //- case's, or the #include'd one that sets it); and its value
         mutable HashTable<string> sources_;
         mutable HashTable<scalar> values_;
 
@@ -184,11 +184,12 @@ protected:
         //- The file coeffs_ was read from (empty if none)
         fileName dictionaryFile() const;
 
-        //- The files #include'd in coeffs_'s block of its dictionary file
-        List<fileName> includedFiles() const;
+        //- The files #include'd in coeffs_'s block of its dictionary file top
+        List<fileName> includedFiles(const fileName& top) const;
 
         //- Refuse a key given twice in an #include'd file of coeffs_, and
-        //- name the included file as the source of the keys it sets
+        //- name each read coefficient's file (the dictionary's, or the
+        //- included one that sets it)
         void checkIncludedFiles() const;
 
         //- Log each of keys that readCoeff read: its value and source
