@@ -229,15 +229,6 @@ inline MigrationState lawMigrationState(const NessSunLaw& law, double tau, doubl
   return st;
 }
 
-/// The state where the shear stress is tau and the migration's pressure P:
-/// the law's pressure Pl = P/s(phi) with s = dilutePressureFactor(phi,
-/// phiDilute) (src/suspensionMigration/MigrationLaw.hpp, as in the function
-/// object), so below phiDilute Pl is found such that s(phi(Pl)) Pl = P
-/// (increasing in Pl: a larger law pressure at the same tau is a denser
-/// state); the shear stress mu(K) Pl is the law's, as the viscosity's.
-inline MigrationState migrationState(const NessSunLaw& law, double tau, double P,
-                                     double phiDilute = kDefaultPhiDilute);
-
 /// x > 0 with f(x) = target for f increasing, from a bracket [lo, hi] that
 /// the call widens by factors of 4 (within [1e-300, 1e300]): the Illinois
 /// variant of false position on ln x, to a relative 1e-14 in x
@@ -272,7 +263,14 @@ inline double solveIncreasing(const std::function<double(double)>& f, double tar
   return std::exp(0.5 * (a + b));
 }
 
-inline MigrationState migrationState(const NessSunLaw& law, double tau, double P, double phiDilute) {
+/// The state where the shear stress is tau and the migration's pressure P:
+/// the law's pressure Pl = P/s(phi) with s = dilutePressureFactor(phi,
+/// phiDilute) (src/suspensionMigration/MigrationLaw.hpp, as in the function
+/// object), so below phiDilute Pl is found such that s(phi(Pl)) Pl = P
+/// (increasing in Pl: a larger law pressure at the same tau is a denser
+/// state); the shear stress mu(K) Pl is the law's, as the viscosity's.
+inline MigrationState migrationState(const NessSunLaw& law, double tau, double P,
+                                     double phiDilute = kDefaultPhiDilute) {
   const MigrationState st = lawMigrationState(law, tau, P);
   if (!(st.phi < phiDilute)) return st;
   auto carried = [&](double Pl) {
