@@ -290,31 +290,32 @@ std::string runSweep(const SweepConfig& s, bool progress) {
       row[CoordinationNumber] = meanOf("coordinationNumber");
       row[SpinOverFlowRotation] = meanOf("spinOverFlowRotation");
       row[DissipationImbalance] = mean(f("dissipation", "imbalance"));
-      // summaries written before the normal stresses were reported: NaN
-      auto g2 = [&](const char* a, const char* b, const char* c) {
+      // the number at a path of keys; NaN where a summary has no such entry
+      // (those written before the normal stresses were reported)
+      auto at = [&](std::vector<const char*> keys) {
         return [=](const nlohmann::json& j) {
-          return j.contains(a) ? val(j[a][b][c]) : std::nan("");
+          const nlohmann::json* p = &j;
+          for (const char* k : keys) {
+            if (!p->contains(k)) return std::nan("");
+            p = &(*p)[k];
+          }
+          return val(*p);
         };
       };
-      auto g3 = [&](const char* b, const char* c) {
-        return [=](const nlohmann::json& j) {
-          return j.contains("anisotropy") ? val(j["anisotropy"]["total"][b][c]) : std::nan("");
-        };
-      };
-      row[N1] = mean(g2("N1Hat", "total", "mean"));
-      row[N1Err] = err(g2("N1Hat", "total", "mean"), g2("N1Hat", "total", "error"));
-      row[N1Contact] = mean(g2("N1Hat", "contact", "mean"));
-      row[N1Fluid] = mean(g2("N1Hat", "fluid", "mean"));
-      row[N1Kinetic] = mean(g2("N1Hat", "kinetic", "mean"));
-      row[N2] = mean(g2("N2Hat", "total", "mean"));
-      row[N2Err] = err(g2("N2Hat", "total", "mean"), g2("N2Hat", "total", "error"));
-      row[N2Contact] = mean(g2("N2Hat", "contact", "mean"));
-      row[N2Fluid] = mean(g2("N2Hat", "fluid", "mean"));
-      row[N2Kinetic] = mean(g2("N2Hat", "kinetic", "mean"));
-      row[Lambda2] = mean(g3("lambda2", "mean"));
-      row[Lambda2Err] = err(g3("lambda2", "mean"), g3("lambda2", "error"));
-      row[Lambda3] = mean(g3("lambda3", "mean"));
-      row[Lambda3Err] = err(g3("lambda3", "mean"), g3("lambda3", "error"));
+      row[N1] = mean(at({"N1Hat", "total", "mean"}));
+      row[N1Err] = err(at({"N1Hat", "total", "mean"}), at({"N1Hat", "total", "error"}));
+      row[N1Contact] = mean(at({"N1Hat", "contact", "mean"}));
+      row[N1Fluid] = mean(at({"N1Hat", "fluid", "mean"}));
+      row[N1Kinetic] = mean(at({"N1Hat", "kinetic", "mean"}));
+      row[N2] = mean(at({"N2Hat", "total", "mean"}));
+      row[N2Err] = err(at({"N2Hat", "total", "mean"}), at({"N2Hat", "total", "error"}));
+      row[N2Contact] = mean(at({"N2Hat", "contact", "mean"}));
+      row[N2Fluid] = mean(at({"N2Hat", "fluid", "mean"}));
+      row[N2Kinetic] = mean(at({"N2Hat", "kinetic", "mean"}));
+      row[Lambda2] = mean(at({"anisotropy", "total", "lambda2", "mean"}));
+      row[Lambda2Err] = err(at({"anisotropy", "total", "lambda2", "mean"}), at({"anisotropy", "total", "lambda2", "error"}));
+      row[Lambda3] = mean(at({"anisotropy", "total", "lambda3", "mean"}));
+      row[Lambda3Err] = err(at({"anisotropy", "total", "lambda3", "mean"}), at({"anisotropy", "total", "lambda3", "error"}));
       for (std::size_t k = 0; k < Count; ++k) o << (k ? "," : "") << row[k];
       o << "\n";
     }
