@@ -7,6 +7,7 @@ add_executable(rheologyTests
   rheology/ClassicLawsTest.cpp
   rheology/FlowCurveTest.cpp
   rheology/NessSunSchemaTest.cpp
+  rheology/NormalStressRatiosTest.cpp
   rheology/coefficientFiles/NessSunCoefficientsIOTest.cpp
   rheology/coefficientFiles/FoamTextTest.cpp)
 target_link_libraries(rheologyTests PRIVATE rheology GTest::gtest_main)

@@ -10,6 +10,7 @@ add_library(demShearCore STATIC
   Simulation.cpp
   calibration/Sweep.cpp
   calibration/Fit.cpp
+  calibration/RatioFit.cpp
   commands/Bench.cpp
   commands/Microstructure.cpp
   physics/ForceField.cpp

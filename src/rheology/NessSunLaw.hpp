@@ -37,6 +37,7 @@
 
 #include <cmath>
 
+#include "NormalStressRatios.hpp"
 #include "StressRatio.hpp"
 
 namespace suspension {
@@ -55,6 +56,7 @@ struct NessSunCoefficients {
   double betaSoftF = 0.0;     ///< exponent of |phi - phiC|, soft fluid [-]
   double phiC = 0.585;        ///< critical (jamming) solid fraction [-]
   StressRatioParams stressRatio;  ///< mu(K) law and its coefficients
+  NormalStressRatios normalStress;  ///< lambda2(phi), lambda3(phi) of the migration
 };
 
 /// Material of a density-matched suspension, SI units.

@@ -5,7 +5,9 @@
 // varies it on a log scale, and its meaning. Every reader and writer of the
 // coefficients uses this table: the OpenFOAM model, demShear fit, verify and
 // curve, the coefficient files, the tests (one of which checks NessSun.H's
-// table against it). All coefficients are dimensionless.
+// table against it). All coefficients are dimensionless. The normal stress
+// ratios of the migration (NormalStressRatios.hpp) are the material's too and
+// live in the same table and files, marked CoefficientPart::NormalStress.
 #ifndef SUSPENSION_RHEOLOGY_NESS_SUN_SCHEMA_HPP
 #define SUSPENSION_RHEOLOGY_NESS_SUN_SCHEMA_HPP
 
@@ -16,8 +18,15 @@
 #include <vector>
 
 #include "NessSunLaw.hpp"
+#include "NormalStressRatios.hpp"
 
 namespace suspension {
+
+/// Which part of the material a coefficient belongs to: the law of sigma and
+/// P (eqs. 6-9; demShear fit varies them against the flow curve) or the
+/// normal stress ratios of the migration (NormalStressRatios.hpp; fitted to
+/// the table's lambda2, lambda3 columns)
+enum class CoefficientPart { Law, NormalStress };
 
 struct CoefficientSpec {
   const char* key;
@@ -26,6 +35,7 @@ struct CoefficientSpec {
   bool loOpen, hiOpen;                   ///< open ends: lo < v rather than lo <= v
   bool logScale;                         ///< fitted as ln(v) (a positive prefactor)
   const char* help;
+  CoefficientPart part;                  ///< the law's (fit to sigma and P) or the ratios'
 
   double get(const NessSunCoefficients& c) const { return ref(const_cast<NessSunCoefficients&>(c)); }
   double defaultValue() const {
@@ -49,47 +59,64 @@ struct CoefficientSpec {
   bool bounded() const { return !std::isinf(lo) && !std::isinf(hi); }
 };
 
-/// Every coefficient, in the order of Table I, then phiC, then mu(K)'s
+/// Every coefficient, in the order of Table I, then phiC, then mu(K)'s,
+/// then the normal stress ratios'
 inline const std::vector<CoefficientSpec>& nessSunSchema() {
   using C = NessSunCoefficients;
   const double inf = HUGE_VAL;
   static const std::vector<CoefficientSpec> schema = {
       {"alphaHardC", [](C& c) -> double& { return c.alphaHardC; }, 0, inf, false, true, true,
-       "hard branch, contact prefactor (eq. 6a)"},
+       "hard branch, contact prefactor (eq. 6a)", CoefficientPart::Law},
       {"alphaQS", [](C& c) -> double& { return c.alphaQS; }, 0, inf, false, true, true,
-       "quasistatic prefactor (eq. 6b)"},
+       "quasistatic prefactor (eq. 6b)", CoefficientPart::Law},
       {"alphaSoftC", [](C& c) -> double& { return c.alphaSoftC; }, 0, inf, false, true, true,
-       "soft branch, contact prefactor (eq. 6c)"},
+       "soft branch, contact prefactor (eq. 6c)", CoefficientPart::Law},
       {"alphaHardF", [](C& c) -> double& { return c.alphaHardF; }, 0, inf, false, true, true,
-       "hard branch, fluid prefactor (eq. 6a)"},
+       "hard branch, fluid prefactor (eq. 6a)", CoefficientPart::Law},
       {"alphaSoftF", [](C& c) -> double& { return c.alphaSoftF; }, 0, inf, false, true, true,
-       "soft branch, fluid prefactor (eq. 6c)"},
+       "soft branch, fluid prefactor (eq. 6c)", CoefficientPart::Law},
       {"betaHardC", [](C& c) -> double& { return c.betaHardC; }, -inf, inf, true, true, false,
-       "exponent of |phi - phiC|, hard contact"},
+       "exponent of |phi - phiC|, hard contact", CoefficientPart::Law},
       {"betaQS", [](C& c) -> double& { return c.betaQS; }, -inf, inf, true, true, false,
-       "exponent of |phi - phiC|, quasistatic"},
+       "exponent of |phi - phiC|, quasistatic", CoefficientPart::Law},
       {"betaSoftC", [](C& c) -> double& { return c.betaSoftC; }, -inf, inf, true, true, false,
-       "exponent of |phi - phiC|, soft contact"},
+       "exponent of |phi - phiC|, soft contact", CoefficientPart::Law},
       {"betaHardF", [](C& c) -> double& { return c.betaHardF; }, -inf, inf, true, true, false,
-       "exponent of |phi - phiC|, hard fluid"},
+       "exponent of |phi - phiC|, hard fluid", CoefficientPart::Law},
       {"betaSoftF", [](C& c) -> double& { return c.betaSoftF; }, -inf, inf, true, true, false,
-       "exponent of |phi - phiC|, soft fluid"},
+       "exponent of |phi - phiC|, soft fluid", CoefficientPart::Law},
       {"phiC", [](C& c) -> double& { return c.phiC; }, 0, 1, true, true, false,
-       "critical (jamming) solid fraction"},
+       "critical (jamming) solid fraction", CoefficientPart::Law},
       {"alphaK", [](C& c) -> double& { return c.stressRatio.alphaK; }, 0, inf, false, true, true,
-       "weight of I_I^2 in K = I_V + alphaK I_I^2"},
+       "weight of I_I^2 in K = I_V + alphaK I_I^2", CoefficientPart::Law},
       {"mu0", [](C& c) -> double& { return c.stressRatio.mu0; }, 0, inf, false, true, true,
-       "eq. 9: mu at K = 0"},
+       "eq. 9: mu at K = 0", CoefficientPart::Law},
       {"mu1", [](C& c) -> double& { return c.stressRatio.mu1; }, 0, inf, false, true, true,
-       "eq. 9: coefficient of K^(1/2)"},
+       "eq. 9: coefficient of K^(1/2)", CoefficientPart::Law},
       {"mu2", [](C& c) -> double& { return c.stressRatio.mu2; }, 0, inf, false, true, true,
-       "eq. 9: coefficient of K"},
+       "eq. 9: coefficient of K", CoefficientPart::Law},
       {"muT1", [](C& c) -> double& { return c.stressRatio.muT1; }, 0, inf, false, true, true,
-       "Trulsson et al.: mu at K = 0"},
+       "Trulsson et al.: mu at K = 0", CoefficientPart::Law},
       {"muT2", [](C& c) -> double& { return c.stressRatio.muT2; }, 0, inf, false, true, true,
-       "Trulsson et al.: mu as K -> infinity (at least muT1)"},
+       "Trulsson et al.: mu as K -> infinity (at least muT1)", CoefficientPart::Law},
       {"KT0", [](C& c) -> double& { return c.stressRatio.KT0; }, 0, inf, true, true, true,
-       "Trulsson et al.: K scale"},
+       "Trulsson et al.: K scale", CoefficientPart::Law},
+      {"lambda2", [](C& c) -> double& { return c.normalStress.lambda2; }, 0, kLargestNormalStressRatio, true,
+       false, false, "normal stress ratio Sigma_gg/Sigma_ff at phiC", CoefficientPart::NormalStress},
+      {"lambda3", [](C& c) -> double& { return c.normalStress.lambda3; }, 0, kLargestNormalStressRatio, true,
+       false, false, "normal stress ratio Sigma_vv/Sigma_ff at phiC", CoefficientPart::NormalStress},
+      {"lambda2SlopeBelow", [](C& c) -> double& { return c.normalStress.lambda2SlopeBelow; }, -inf, inf, true, true,
+       false, "d lambda2/d phi below phiC", CoefficientPart::NormalStress},
+      {"lambda3SlopeBelow", [](C& c) -> double& { return c.normalStress.lambda3SlopeBelow; }, -inf, inf, true, true,
+       false, "d lambda3/d phi below phiC", CoefficientPart::NormalStress},
+      {"lambda2SlopeAbove", [](C& c) -> double& { return c.normalStress.lambda2SlopeAbove; }, -inf, inf, true, true,
+       false, "d lambda2/d phi above phiC", CoefficientPart::NormalStress},
+      {"lambda3SlopeAbove", [](C& c) -> double& { return c.normalStress.lambda3SlopeAbove; }, -inf, inf, true, true,
+       false, "d lambda3/d phi above phiC", CoefficientPart::NormalStress},
+      {"lambdaPhiMin", [](C& c) -> double& { return c.normalStress.lambdaPhiMin; }, 0, 1, false, false, false,
+       "below this phi the ratios are held at their value there", CoefficientPart::NormalStress},
+      {"lambdaPhiMax", [](C& c) -> double& { return c.normalStress.lambdaPhiMax; }, 0, 1, false, false, false,
+       "above this phi the ratios are held at their value there", CoefficientPart::NormalStress},
   };
   return schema;
 }
@@ -126,6 +153,26 @@ inline std::string coefficientRelations(const NessSunCoefficients& c) {
     s << "muT2 = " << c.stressRatio.muT2 << " is below muT1 = " << c.stressRatio.muT1
       << ": Trulsson's mu rises from muT1 to muT2";
     return s.str();
+  }
+  const NormalStressRatios& r = c.normalStress;
+  if (!(r.lambdaPhiMin < r.lambdaPhiMax)) {
+    std::ostringstream s;
+    s << "lambdaPhiMin = " << r.lambdaPhiMin << " is not below lambdaPhiMax = " << r.lambdaPhiMax;
+    return s.str();
+  }
+  // the ratios are piecewise linear in phi: their values at the range's ends
+  for (double phi : {r.lambdaPhiMin, r.lambdaPhiMax}) {
+    const RatiosAt at = normalStressRatios(r, c.phiC, phi);
+    const double v[2] = {at.lambda2, at.lambda3};
+    for (int k = 0; k < 2; ++k)
+      if (!(v[k] > 0.0 && v[k] <= kLargestNormalStressRatio)) {
+        std::ostringstream s;
+        s << "lambda" << (k + 2) << " is " << v[k] << " at phi = " << phi
+          << " (lambda" << (k + 2) << " with its slopes lambda" << (k + 2) << "SlopeBelow, lambda" << (k + 2)
+          << "SlopeAbove from phiC = " << c.phiC << "): the ratio must stay in (0, " << kLargestNormalStressRatio
+          << "] over [lambdaPhiMin, lambdaPhiMax] (narrow that range or lower the slopes)";
+        return s.str();
+      }
   }
   return "";
 }

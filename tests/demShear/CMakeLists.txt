@@ -7,7 +7,8 @@ add_executable(demShearTests
   physics/PairForcesTest.cpp physics/ForceFieldThreadsTest.cpp
   analysis/StressTest.cpp analysis/CorrelationTest.cpp analysis/MicrostructureTest.cpp
   io/CoefficientsFileTest.cpp io/ConfigTest.cpp io/FilesTest.cpp
-  SimulationTest.cpp calibration/SweepTest.cpp calibration/FitTest.cpp)
+  SimulationTest.cpp calibration/SweepTest.cpp calibration/FitTest.cpp
+  calibration/RatioFitTest.cpp)
 target_include_directories(demShearTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(demShearTests PRIVATE SVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(demShearTests PRIVATE demShearCore GTest::gtest_main)

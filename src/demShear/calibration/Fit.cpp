@@ -36,6 +36,17 @@ std::vector<FlowPoint> readFlowCurve(const std::string& path, bool onePerPoint) 
                     cSe = col(name(flowCurve::SigmaXYErr)), cP = col(name(flowCurve::P)),
                     cPe = col(name(flowCurve::PErr)), cF = col(name(flowCurve::SigmaXYFluid)),
                     cC = col(name(flowCurve::SigmaXYContact));
+  // the normal stress ratios: all four columns or none (older tables)
+  const auto has = [&](flowCurve::Col c) {
+    for (const std::string& h : head)
+      if (h == name(c)) return true;
+    return false;
+  };
+  const bool hasRatios = has(flowCurve::Lambda2) || has(flowCurve::Lambda3);
+  const std::size_t cL2 = hasRatios ? col(name(flowCurve::Lambda2)) : 0,
+                    cL2e = hasRatios ? col(name(flowCurve::Lambda2Err)) : 0,
+                    cL3 = hasRatios ? col(name(flowCurve::Lambda3)) : 0,
+                    cL3e = hasRatios ? col(name(flowCurve::Lambda3Err)) : 0;
   std::vector<FlowPoint> out;
   std::map<std::tuple<double, double, double>, int> rowOf;  // state point -> its line
   int lineNo = 1;
@@ -75,6 +86,10 @@ std::vector<FlowPoint> readFlowCurve(const std::string& path, bool onePerPoint) 
                                " (one row per state point: runs of several seeds are averaged into one row, "
                                "as demShear sweep writes it)");
     out.push_back({v[cPhi], v[cG], v[cE], v[cS], v[cSe], v[cP], v[cPe], v[cF] / v[cS], v[cC], v[cF]});
+    if (hasRatios) {
+      FlowPoint& p = out.back();
+      p.lambda2 = v[cL2], p.lambda2Err = v[cL2e], p.lambda3 = v[cL3], p.lambda3Err = v[cL3e];
+    }
   }
   if (out.empty()) throw std::runtime_error(path + ": no data rows (a header only): the table is empty");
   return out;
@@ -84,7 +99,8 @@ const std::vector<std::string>& fittableCoefficients() {
   // every scalar coefficient of the law and of mu(K), in the schema's order
   static const std::vector<std::string> n = [] {
     std::vector<std::string> v;
-    for (const suspension::CoefficientSpec& k : suspension::nessSunSchema()) v.push_back(k.key);
+    for (const suspension::CoefficientSpec& k : suspension::nessSunSchema())
+      if (k.part == suspension::CoefficientPart::Law) v.push_back(k.key);
     return v;
   }();
   return n;
@@ -147,6 +163,10 @@ FitResult fitLaw(const std::vector<FlowPoint>& data, const NessSunCoefficients& 
     spec[k] = suspension::coefficientSpec(names[k]);
     if (!spec[k])
       throw std::runtime_error("unknown coefficient " + names[k] + " (allowed: " + suspension::coefficientKeys() + ")");
+    if (spec[k]->part != suspension::CoefficientPart::Law)
+      throw std::runtime_error(names[k] + " is a normal stress ratio coefficient: sigma and P do not depend on it, so "
+                               "--fit cannot vary it; demShear fit fits the ratios to the table's lambda2, lambda3 "
+                               "columns (--ratios)");
   }
   auto toFit = [&](std::size_t k, double v) {
     const suspension::CoefficientSpec& q = *spec[k];

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,11 @@ struct FlowPoint {
   double sigma, sigmaErr, P, PErr;
   double fluidShare;  ///< sigma_fluid/sigma of the DEM
   double sigmaContact = 0.0, sigmaFluid = 0.0;  ///< the DEM's parts of sigma
+  /// the normal stress ratios and their errors (NaN: the table has no
+  /// lambda columns, as tables written before demShear measured them)
+  double lambda2 = NAN, lambda2Err = NAN, lambda3 = NAN, lambda3Err = NAN;
+
+  double St() const { return etaHat > 0.0 ? gammaDotHat / etaHat : INFINITY; }
 };
 
 /// What the residuals compare: the total shear stress and pressure, or the

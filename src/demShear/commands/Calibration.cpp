@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "calibration/Fit.hpp"
+#include "calibration/RatioFit.hpp"
 #include "io/CoefficientsFile.hpp"
 #include "io/Config.hpp"
 
@@ -17,11 +18,88 @@ namespace demShear {
 CLI::App* FitCommand::add(CLI::App& app) {
   CLI::App* fit = app.add_subcommand("fit", "least-squares fit of chosen law coefficients to a flow-curve table");
   fit->add_option("--table", table, "flowcurve.csv of demShear sweep")->required()->check(CLI::ExistingFile);
-  fit->add_option("--fit", fitList, "comma-separated coefficients to vary, e.g. alphaHardC,alphaHardF,phiC")->required();
+  fit->add_option("--fit", fitList,
+                  "comma-separated coefficients of the law to vary, e.g. alphaHardC,alphaHardF,phiC; without it the "
+                  "law is held (--start's) and only the normal stress ratios are fitted");
   fit->add_option("--start", startFile, "coefficient file with the starting and held values (default: Table I)");
   fit->add_option("--output", outFile, "OpenFOAM coefficient file to write (and FILE.json); default nessSunCoeffs");
   fit->add_flag("--split", splitResiduals, "fit the contact and fluid parts of sigma separately (and P), not total sigma");
+  ratiosOption = fit->add_option("--ratios", ratios,
+                                 "the normal stress ratios lambda2, lambda3 of the migration: linear (a line in phi on "
+                                 "each side of phiC), constant, or held (the start's); without the table's lambda "
+                                 "columns, held")
+                     ->check(CLI::IsMember({"linear", "constant", "held"}))
+                     ->capture_default_str();
+  ratioStMax = kRatioStMax;
+  fit->add_option("--ratio-st-max", ratioStMax, "largest Stokes number of the points the ratios are fitted to")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   return fit;
+}
+
+RatioFitResult FitCommand::fitRatios(const std::vector<FlowPoint>& data,
+                                     const suspension::NessSunCoefficients& c) const {
+  RatioForm form = RatioForm::Held;
+  parseRatioForm(ratios, form);
+  bool hasColumns = false;
+  for (const FlowPoint& p : data) hasColumns = hasColumns || std::isfinite(p.lambda2);
+  if (!hasColumns && form != RatioForm::Held) {
+    if (ratiosOption->count() > 0)
+      throw ConfigError(table + " has no lambda2, lambda3 values (a table of a demShear before the normal stress "
+                        "ratios, or dry runs only): --ratios " + ratios + " needs them; --ratios held keeps the "
+                        "start's");
+    std::printf("demShear fit: %s has no lambda2, lambda3 columns: the normal stress ratios are held\n", table.c_str());
+    form = RatioForm::Held;
+  }
+  const RatioFitResult f = fitNormalStressRatios(data, c.normalStress, c.phiC, form, ratioStMax);
+  const suspension::NormalStressRatios& q = f.ratios;
+  std::printf("demShear fit: normal stress ratios (%s, %zu points with St <= %g): rms lambda2 %.4f, lambda3 %.4f\n",
+              name(form), f.used.size(), ratioStMax, f.rms2, f.rms3);
+  auto show = [&](const char* key, double v) {
+    auto it = f.errors.find(key);
+    if (it != f.errors.end()) std::printf("  %-18s %12.6g +- %.3g\n", key, v, it->second);
+    else std::printf("  %-18s %12.6g (held)\n", key, v);
+  };
+  for (const suspension::CoefficientSpec& k : suspension::nessSunSchema())
+    if (k.part == suspension::CoefficientPart::NormalStress) {
+      suspension::NessSunCoefficients t;
+      t.normalStress = q;
+      const bool range = std::string(k.key) == "lambdaPhiMin" || std::string(k.key) == "lambdaPhiMax";
+      if (range && !f.errors.empty() && k.get(t) != k.defaultValue())
+        std::printf("  %-18s %12.6g (the %s phi of those points)\n", k.key, k.get(t),
+                    std::string(k.key) == "lambdaPhiMin" ? "lowest" : "highest");
+      else
+        show(k.key, k.get(t));
+    }
+  const std::string rel = suspension::coefficientRelations([&] {
+    suspension::NessSunCoefficients t = c;
+    t.normalStress = q;
+    return t;
+  }());
+  if (!rel.empty()) throw ConfigError("demShear fit: the fitted ratios: " + rel);
+  return f;
+}
+
+FitResult FitCommand::fitTheLaw(const std::vector<FlowPoint>& data, const suspension::NessSunCoefficients& start,
+                                const std::vector<std::string>& names) const {
+  if (names.empty()) {
+    std::printf("demShear fit: no --fit: the law's coefficients are held (%s)\n",
+                startFile.empty() ? "Table I" : startFile.c_str());
+    FitResult held;
+    held.coeffs = start;
+    held.converged = true;
+    return held;
+  }
+  const FitResult r = fitLaw(data, start, names, 200, splitResiduals ? Residuals::Split : Residuals::Total);
+  std::printf("demShear fit: %zu points, %zu coefficients, %d iterations, %s, rms log residual %.4f\n",
+              data.size(), names.size(), r.iterations, r.converged ? "converged" : "NOT converged", r.rms);
+  for (std::size_t k = 0; k < names.size(); ++k)
+    std::printf("  %-12s %12.6g +- %.3g\n", names[k].c_str(), r.values[k], r.errors[k]);
+  std::printf("  %-8s %-10s %-10s %12s %12s\n", "phi", "gammaHat", "etaHat", "ln(s/sDEM)", "ln(P/PDEM)");
+  for (std::size_t k = 0; k < data.size(); ++k)
+    std::printf("  %-8.4g %-10.3g %-10.3g %12.4f %12.4f\n", data[k].phi, data[k].gammaDotHat,
+                data[k].etaHat, r.residualSigma[k], r.residualP[k]);
+  return r;
 }
 
 int FitCommand::execute() const {
@@ -30,22 +108,25 @@ int FitCommand::execute() const {
   std::stringstream ss(fitList);
   for (std::string n; std::getline(ss, n, ',');)
     if (!n.empty()) names.push_back(n);
+  if (names.empty() && ratios == name(RatioForm::Held))
+    throw ConfigError("nothing to fit: give --fit (the law's coefficients) or --ratios linear or constant");
   suspension::NessSunCoefficients start;
   if (!startFile.empty()) start = readCoefficients(startFile);
   for (const auto& n : names) coefficientRef(start, n);  // unknown names stop here
-  const FitResult r = fitLaw(data, start, names, 200, splitResiduals ? Residuals::Split : Residuals::Total);
-  std::printf("demShear fit: %zu points, %zu coefficients, %d iterations, %s, rms log residual %.4f\n",
-              data.size(), names.size(), r.iterations, r.converged ? "converged" : "NOT converged", r.rms);
-  std::map<std::string, double> fitted;
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    std::printf("  %-12s %12.6g +- %.3g\n", names[k].c_str(), r.values[k], r.errors[k]);
-    fitted[names[k]] = r.errors[k];
-  }
-  std::printf("  %-8s %-10s %-10s %12s %12s\n", "phi", "gammaHat", "etaHat", "ln(s/sDEM)", "ln(P/PDEM)");
-  for (std::size_t k = 0; k < data.size(); ++k)
-    std::printf("  %-8.4g %-10.3g %-10.3g %12.4f %12.4f\n", data[k].phi, data[k].gammaDotHat,
-                data[k].etaHat, r.residualSigma[k], r.residualP[k]);
-  writeCoefficients(outFile, r.coeffs, fitted, "fitted by demShear fit to " + table);
+  const FitResult r = fitTheLaw(data, start, names);
+  const RatioFitResult ratioFit = fitRatios(data, r.coeffs);
+
+  suspension::NessSunCoefficients out = r.coeffs;
+  out.normalStress = ratioFit.ratios;
+  std::map<std::string, double> fitted = ratioFit.errors;
+  for (std::size_t k = 0; k < names.size(); ++k) fitted[names[k]] = r.errors[k];
+  std::map<std::string, std::string> notes;
+  const suspension::NormalStressRatios none;
+  if (out.normalStress.lambdaPhiMin != none.lambdaPhiMin && !ratioFit.errors.empty())
+    notes["lambdaPhiMin"] = "the lowest phi of the ratios' points (held below it)";
+  if (out.normalStress.lambdaPhiMax != none.lambdaPhiMax && !ratioFit.errors.empty())
+    notes["lambdaPhiMax"] = "the highest phi of the ratios' points (held above it)";
+  writeCoefficients(outFile, out, fitted, "fitted by demShear fit to " + table, notes);
   std::printf("%s\n%s.json\n", outFile.c_str(), outFile.c_str());
   return r.converged ? 0 : 1;
 }
@@ -55,7 +136,13 @@ CLI::App* VerifyCommand::add(CLI::App& app) {
   verify->add_option("--coeffs", coeffFile, "coefficient file (demShear fit output); without it, Table I")
       ->check(CLI::ExistingFile);
   verify->add_option("--table", table, "flowcurve.csv")->required()->check(CLI::ExistingFile);
-  verify->add_option("--tolerance", tolerance, "largest allowed |model/DEM - 1| of sigma and P (default 0.25)");
+  verify->add_option("--tolerance", tolerance,
+                     "largest allowed |model/DEM - 1| of sigma and P, and of the ratios lambda2, lambda3")
+      ->capture_default_str();
+  ratioStMax = kRatioStMax;
+  verify->add_option("--ratio-st-max", ratioStMax, "largest Stokes number of the points whose ratios are checked")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   return verify;
 }
 
@@ -87,9 +174,33 @@ int VerifyCommand::execute() const {
                 suspension::name(s.regime), es, ep, e > tolerance ? "  <- above tolerance" : "");
   }
   for (const auto& [reg, e] : byRegime) std::printf("  regime %-13s largest error %.3f\n", reg.c_str(), e);
+  worst = std::max(worst, verifyRatios(data, c));
   std::printf("demShear verify: largest error %.3f, tolerance %.3f: %s\n", worst, tolerance,
               worst <= tolerance ? "PASS" : "FAIL");
   return worst <= tolerance ? 0 : 1;
+}
+
+double VerifyCommand::verifyRatios(const std::vector<FlowPoint>& data, const suspension::NessSunCoefficients& c) const {
+  const std::vector<std::size_t> used = rateIndependentPoints(data, ratioStMax);
+  if (used.empty()) {
+    std::printf("demShear verify: no point with lambda2, lambda3 and St <= %g: the normal stress ratios are not "
+                "checked\n", ratioStMax);
+    return 0.0;
+  }
+  double worst = 0.0;
+  std::printf("  %-8s %-10s %-10s %10s %10s %10s %10s\n", "phi", "gammaHat", "etaHat", "lambda2", "err", "lambda3",
+              "err");
+  for (std::size_t k : used) {
+    const FlowPoint& p = data[k];
+    const suspension::RatiosAt a = suspension::normalStressRatios(c.normalStress, c.phiC, p.phi);
+    const double e2 = a.lambda2 / p.lambda2 - 1.0, e3 = a.lambda3 / p.lambda3 - 1.0;
+    const double e = std::max(std::fabs(e2), std::fabs(e3));
+    worst = std::max(worst, e);
+    std::printf("  %-8.4g %-10.3g %-10.3g %10.4f %+10.3f %10.4f %+10.3f%s\n", p.phi, p.gammaDotHat, p.etaHat,
+                p.lambda2, e2, p.lambda3, e3, e > tolerance ? "  <- above tolerance" : "");
+  }
+  std::printf("  normal stress ratios (%zu points, St <= %g) largest error %.3f\n", used.size(), ratioStMax, worst);
+  return worst;
 }
 
 CLI::App* CurveCommand::add(CLI::App& app) {

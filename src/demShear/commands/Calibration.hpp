@@ -1,30 +1,45 @@
 // demShear's calibration subcommands, on a flow-curve table (io/FlowCurveTable.hpp):
-// `fit` (least-squares fit of chosen law coefficients, written as an
-// OpenFOAM coefficient file), `verify` (a coefficient file against the
-// table, exit 1 above tolerance) and `curve` (the law's curves at the
+// `fit` (least-squares fit of chosen law coefficients and of the normal
+// stress ratios, written as an OpenFOAM coefficient file), `verify` (a
+// coefficient file against the table, sigma, P and the ratios, exit 1 above
+// tolerance) and `curve` (the law's curves at the
 // table's state points, for plots).
 #pragma once
 
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <vector>
+
+#include "calibration/RatioFit.hpp"
 
 namespace demShear {
 
 struct FitCommand {
   std::string table, startFile, outFile = "nessSunCoeffs", fitList;
   bool splitResiduals = false;
+  std::string ratios = "linear";  ///< RatioForm of the normal stress ratios
+  double ratioStMax;
+  CLI::Option* ratiosOption = nullptr;  ///< given on the command line?
 
   CLI::App* add(CLI::App& app);
   int execute() const;
+  /// the law's coefficients fitted (--fit) or held (none named), printed
+  FitResult fitTheLaw(const std::vector<FlowPoint>& data, const suspension::NessSunCoefficients& start,
+                      const std::vector<std::string>& names) const;
+  /// the ratios fitted (or held) as --ratios says, printed
+  RatioFitResult fitRatios(const std::vector<FlowPoint>& data, const suspension::NessSunCoefficients& c) const;
 };
 
 struct VerifyCommand {
   std::string coeffFile, table;
   double tolerance = 0.25;
+  double ratioStMax;
 
   CLI::App* add(CLI::App& app);
   int execute() const;
+  /// the ratios' table against the file's, printed; the largest relative error
+  double verifyRatios(const std::vector<FlowPoint>& data, const suspension::NessSunCoefficients& c) const;
 };
 
 struct CurveCommand {

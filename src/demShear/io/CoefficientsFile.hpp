@@ -19,9 +19,11 @@
 
 namespace demShear {
 
-/// fitted: name -> uncertainty of the coefficients a fit varied
+/// fitted: name -> uncertainty of the coefficients a fit varied; notes:
+/// name -> the comment of a coefficient that is neither fitted nor held
 inline void writeCoefficients(const std::string& path, const suspension::NessSunCoefficients& c,
-                              const std::map<std::string, double>& fitted, const std::string& origin) {
+                              const std::map<std::string, double>& fitted, const std::string& origin,
+                              const std::map<std::string, std::string>& notes = {}) {
   nlohmann::json j;
   writeAtomically(path, [&](std::ostream& o) {
     o.precision(17);  // read back exactly (2/3 stays 2/3)
@@ -31,7 +33,9 @@ inline void writeCoefficients(const std::string& path, const suspension::NessSun
     auto line = [&](const std::string& key, double v) {
       o << key << std::string(key.size() < 12 ? 12 - key.size() : 1, ' ') << v << ";";
       auto it = fitted.find(key);
+      const auto note = notes.find(key);
       if (it != fitted.end()) o << "  // fitted, +- " << it->second;
+      else if (note != notes.end()) o << "  // " << note->second;
       else o << "  // held";
       o << "\n";
       j[key] = {{"value", v}, {"fitted", it != fitted.end()}};

@@ -86,6 +86,10 @@ Usage
         alphaK       | weight of I_I^2 in K                     | no       | 0.3
         mu0, mu1, mu2 | coefficients of eq. 9                   | no       | 0.38 1.2 0.5
         muT1, muT2, KT0 | coefficients of the Trulsson law      | no       | 0.38 1.0 0.3
+        lambda2, lambda3 | normal stress ratios Sigma_gg/Sigma_ff, Sigma_vv/Sigma_ff at phiC, in (0, 2] (src/rheology/NormalStressRatios.hpp; used by suspensionMigration) | no | 0.8 0.5
+        lambda2SlopeBelow, lambda3SlopeBelow | their slopes d lambda/d phi below phiC | no | 0 0
+        lambda2SlopeAbove, lambda3SlopeAbove | their slopes above phiC | no | 0 0
+        lambdaPhiMin, lambdaPhiMax | outside this range of phi the ratios are held, in [0, 1] | no | 0 1
         writeFields  | write particlePressure [Pa], stressRatio, viscousNumber, inertialNumber, Stokes, regime (where nu is capped: at the stress rho nuMax gammaDot) | no | false
     \endtable
     and the common keywords of suspensionViscosityModel (phiField,

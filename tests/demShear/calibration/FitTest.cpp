@@ -89,8 +89,13 @@ TEST(Fit, ACoefficientNamedTwiceIsRefused) {
 }
 
 // every coefficient of the schema can be fitted, the Trulsson ones included
-TEST(Fit, EverySchemaCoefficientIsFittable) {
+TEST(Fit, EveryCoefficientOfTheLawIsFittable) {
   suspension::NessSunCoefficients c;
   for (const char* k : {"muT1", "muT2", "KT0", "phiC", "alphaK"}) EXPECT_NO_THROW(coefficientRef(c, k)) << k;
-  EXPECT_EQ(fittableCoefficients().size(), suspension::nessSunSchema().size());
+  // the law's 18 (Table I's 10, phiC, mu(K)'s 7); the ratios are fitted apart
+  EXPECT_EQ(fittableCoefficients().size(), 18u);
+  std::size_t law = 0;
+  for (const suspension::CoefficientSpec& s : suspension::nessSunSchema())
+    law += s.part == suspension::CoefficientPart::Law;
+  EXPECT_EQ(fittableCoefficients().size(), law);
 }
