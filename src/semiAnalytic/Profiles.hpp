@@ -280,31 +280,72 @@ inline MigrationState migrationState(const NessSunLaw& law, double tau, double P
   return lawMigrationState(law, tau, Pl);
 }
 
+/// A_gg = 3 lambda2/(1 + lambda2 + lambda3) at phi: the gradient-direction
+/// share of the particle stress, -Sigma_gg = A_gg P (the law's ratios,
+/// NormalStressRatios.hpp; a constant where they are)
+inline double gradientShare(const NessSunLaw& law, double phi) {
+  const NessSunCoefficients& c = law.coefficients();
+  const RatiosAt a = normalStressRatios(c.normalStress, c.phiC, phi);
+  return 3.0 * a.lambda2 / (1.0 + a.lambda2 + a.lambda3);
+}
+
+/// A state with its migration pressure P
+struct StressedState {
+  MigrationState state;
+  double P = 0.0;
+};
+
+/// The state where the shear stress is tau and the gradient-direction
+/// particle stress -Sigma_gg = A_gg(phi) P is Sigma: P = Sigma/A_gg where
+/// the ratios are constant, else the fixed point P = Sigma/A_gg(phi(P))
+/// (A_gg varies slowly with phi: d ln A_gg/d phi ~ 0.2 for demShear's
+/// ratios, against d ln P/d phi ~ 20-50), to a relative 1e-15
+inline StressedState gradientStressState(const NessSunLaw& law, double tau, double Sigma, double phiDilute) {
+  StressedState s;
+  s.P = Sigma / gradientShare(law, law.coefficients().phiC);
+  s.state = migrationState(law, tau, s.P, phiDilute);
+  if (law.coefficients().normalStress.constant()) return s;
+  for (int it = 0; it < 100; ++it) {
+    const double next = Sigma / gradientShare(law, s.state.phi);
+    const bool done = std::fabs(next - s.P) <= 1e-15 * s.P;
+    s.P = next;
+    s.state = migrationState(law, tau, s.P, phiDilute);
+    if (done) return s;
+  }
+  throw std::runtime_error("gradientStressState: P = Sigma/A_gg(phi(P)) does not settle (the ratios vary too fast with phi)");
+}
+
 /// Steady shear-induced migration in the plane channel of ChannelProfile,
 /// by the suspension balance model (src/suspensionMigration): at steady
-/// state the gradient-direction particle stress is uniform across the gap,
-/// so P = P0 everywhere, while the momentum balance gives sigma_xy = rho G s
-/// at distance s from the centreline: migrationState(rho G s, P0) at each s,
-/// a plug where rho G s < mu(0) P0. P0 is set by the mean solid fraction.
-/// Independent of lambda2, lambda3, the mobility and the hindrance, and of
-/// any mesh or transport scheme.
+/// state the gradient-direction particle stress -Sigma_yy = A_gg(phi) P is
+/// uniform across the gap (A_gg = 3 lambda2/(1 + lambda2 + lambda3), the
+/// law's normal stress ratios), while the momentum balance gives sigma_xy =
+/// rho G s at distance s from the centreline: gradientStressState(rho G s,
+/// -Sigma_yy) at each s, a plug where rho G s < mu(0) P. Where the ratios
+/// are constant, P itself is uniform and the profile does not depend on
+/// them. Independent of the mobility and the hindrance, and of any mesh or
+/// transport scheme.
 class ChannelMigrationProfile {
  public:
   ChannelMigrationProfile(const NessSunLaw& law, double phiMean, double G, double h,
                           double phiDilute = kDefaultPhiDilute)
-      : law_(law), G_(G), h_(h), phiDilute_(phiDilute) {
+      : law_(law), G_(G), h_(h), phiDilute_(phiDilute), shareC_(gradientShare(law, law.coefficients().phiC)) {
     if (!(phiMean > 0.0 && phiMean < 1.0)) throw std::invalid_argument("ChannelMigrationProfile: phi in (0, 1)");
     P0_ = solveIncreasing([this](double P) { return meanPhi(P); }, phiMean, 1e-3 * law.stressScale(),
                           1e-3 * law.stressScale(), "ChannelMigrationProfile: the mean phi");
   }
 
-  double pressure() const { return P0_; }  ///< P0 [Pa]
+  /// P0 [Pa]: the plug's P (at phiC), and P everywhere where the ratios are
+  /// constant; -Sigma_yy = A_gg(phiC) P0 across the gap
+  double pressure() const { return P0_; }
+  /// P at y in [0, 2h] [Pa]
+  double pressure(double y) const { return state(std::fabs(y - h_), P0_).P; }
   /// half-width of the plug [m]: rho G s < mu(0) P0
   double plugHalfWidth() const { return plugHalfWidth(P0_); }
   /// gammaDot [1/s] at distance s from the centreline
-  double shearRateAt(double s) const { return state(s, P0_).gHat / law_.timeScale(); }
+  double shearRateAt(double s) const { return state(s, P0_).state.gHat / law_.timeScale(); }
   /// phi at y in [0, 2h]
-  double solidFraction(double y) const { return state(std::fabs(y - h_), P0_).phi; }
+  double solidFraction(double y) const { return state(std::fabs(y - h_), P0_).state.phi; }
   /// U at y in [0, 2h] (no slip at the walls)
   double velocity(double y) const {
     const double s0 = std::max(std::fabs(y - h_), plugHalfWidth());
@@ -312,20 +353,21 @@ class ChannelMigrationProfile {
   }
 
  private:
-  MigrationState state(double s, double P0) const {
-    return migrationState(law_, law_.material().rho * G_ * s, P0, phiDilute_);
+  StressedState state(double s, double P0) const {
+    return gradientStressState(law_, law_.material().rho * G_ * s, shareC_ * P0, phiDilute_);
   }
+  // the plug edge is at phiC (the law's rate -> 0 there), so its P is P0
   double plugHalfWidth(double P0) const {
     return std::min(h_, restStressRatio(law_) * P0 / (law_.material().rho * G_));
   }
   double meanPhi(double P0) const {
     const double sy = plugHalfWidth(P0);
-    const double plug = sy > 0.0 ? state(0.0, P0).phi * sy : 0.0;
-    return (plug + integrate([&](double s) { return state(s, P0).phi; }, sy, h_, 32)) / h_;
+    const double plug = sy > 0.0 ? state(0.0, P0).state.phi * sy : 0.0;
+    return (plug + integrate([&](double s) { return state(s, P0).state.phi; }, sy, h_, 32)) / h_;
   }
 
   const NessSunLaw& law_;
-  double G_, h_, phiDilute_;
+  double G_, h_, phiDilute_, shareC_;
   double P0_ = 0.0;
 };
 
@@ -334,52 +376,110 @@ class ChannelMigrationProfile {
 /// the suspension balance model. The particle stress Sigma_p = -(3P/(1 +
 /// lambda2 + lambda3)) Q with Q = diag(lambda2, 1, lambda3) in (r, theta,
 /// z) has a radial balance d Sigma_rr/dr + (Sigma_rr - Sigma_thetatheta)/r
-/// = 0 at steady state, i.e. lambda2 dP/dr = (1 - lambda2) P/r, so
-/// P(r) = Pi (r/Ri)^beta with beta = (1 - lambda2)/lambda2: it depends on
-/// lambda2 (not on lambda3, the mobility or the hindrance). The torque
-/// balance gives tau(r) = taui (Ri/r)^2. At each r the state is
-/// migrationState(tau(r), P(r)), at rest beyond the band edge where tau/P
-/// falls to mu(0). Pi follows from the mean phi (over the annulus' area) and
-/// taui from omega(Ri) = int_Ri^Ro gammaDot/r dr = Omega.
+/// = 0 at steady state. With S = -Sigma_rr = A_gg P and Sigma_thetatheta =
+/// Sigma_rr/lambda2: d ln S/d ln r = beta = (1 - lambda2)/lambda2. Where the
+/// ratios are constant (the law's defaults, or a --lambda2) S and P go as
+/// (r/Ri)^beta; where they vary with phi (a calibration's,
+/// NormalStressRatios.hpp) beta does too, and ln S(ln r) is integrated by
+/// RK4 (64 steps across the gap, the local state at each stage). It depends
+/// on lambda2 (and on lambda3 only through A_gg where the ratios vary), not
+/// on the mobility or the hindrance. The torque balance gives tau(r) = taui
+/// (Ri/r)^2. At each r the state is gradientStressState(tau(r), S(r)), at
+/// rest beyond the band edge where tau/P falls to mu(0) (P there is S/
+/// A_gg(phiC): the rate goes to zero at phiC). S(Ri) follows from the mean
+/// phi (over the annulus' area) and taui from omega(Ri) = int_Ri^Ro
+/// gammaDot/r dr = Omega.
 class TaylorCouetteMigrationProfile {
  public:
   TaylorCouetteMigrationProfile(const NessSunLaw& law, double phiMean, double Ri, double Ro,
-                                double Omega, double lambda2, double phiDilute = kDefaultPhiDilute)
-      : law_(law), phiMean_(phiMean), Ri_(Ri), Ro_(Ro), beta_((1.0 - lambda2) / lambda2),
-        phiDilute_(phiDilute) {
+                                double Omega, double phiDilute = kDefaultPhiDilute)
+      : law_(law), phiMean_(phiMean), Ri_(Ri), Ro_(Ro), phiDilute_(phiDilute),
+        shareC_(gradientShare(law, law.coefficients().phiC)) {
     if (!(phiMean > 0.0 && phiMean < 1.0)) throw std::invalid_argument("TaylorCouetteMigrationProfile: phi in (0, 1)");
     if (!(Ro > Ri && Ri > 0.0)) throw std::invalid_argument("TaylorCouetteMigrationProfile: 0 < Ri < Ro");
-    if (!(lambda2 > 0.0 && lambda2 <= 1.0)) throw std::invalid_argument("TaylorCouetteMigrationProfile: lambda2 in (0, 1]");
     const double s = law.stressScale();
     tauI_ = solveIncreasing([this](double t) { return omegaInner(t); }, Omega, 1e-6 * s, 1e-6 * s,
                             "TaylorCouetteMigrationProfile: the inner rotation");
     Pi_ = innerPressure(tauI_);
+    table(Pi_);
   }
 
-  double innerPressure() const { return Pi_; }                   ///< P(Ri) [Pa]
-  double pressure(double r) const { return Pi_ * std::pow(r / Ri_, beta_); }  ///< P(r) [Pa]
+  /// S(Ri)/A_gg(phiC) [Pa]: P at the inner wall where the ratios are constant
+  double innerPressure() const { return Pi_; }
+  double pressure(double r) const { return state(r, tauI_, Pi_).P; }  ///< P(r) [Pa]
   double innerWallShearStress() const { return tauI_; }          ///< [Pa]
   double torquePerLength() const { return tauI_ * 2.0 * M_PI * Ri_ * Ri_; }  ///< [N]
   /// the radius beyond which the material is at rest (Ro if it shears everywhere)
   double bandEdge() const { return bandEdge(tauI_, Pi_); }
-  double shearRateAt(double r) const { return state(r, tauI_, Pi_).gHat / law_.timeScale(); }
-  double solidFraction(double r) const { return state(r, tauI_, Pi_).phi; }
+  double shearRateAt(double r) const { return state(r, tauI_, Pi_).state.gHat / law_.timeScale(); }
+  double solidFraction(double r) const { return state(r, tauI_, Pi_).state.phi; }
   /// angular velocity at r: int_r^Ro gammaDot/r' dr' (outer wall at rest)
   double omega(double r) const { return omegaFrom(r, tauI_, Pi_); }
   double velocity(double r) const { return r * omega(r); }  ///< azimuthal [m/s]
 
  private:
-  MigrationState state(double r, double tauI, double Pi) const {
-    const double x = r / Ri_;
-    return migrationState(law_, tauI / (x * x), Pi * std::pow(x, beta_), phiDilute_);
+  static constexpr int kSteps = 64;  ///< RK4 steps of ln S across the gap
+
+  bool constantRatios() const { return law_.coefficients().normalStress.constant(); }
+  double beta(double phi) const {
+    const NessSunCoefficients& c = law_.coefficients();
+    const double l2 = normalStressRatios(c.normalStress, c.phiC, phi).lambda2;
+    return (1.0 - l2) / l2;
   }
-  // tau/P = (taui/Pi) (r/Ri)^-(2 + beta) falls to mu(0) at the edge
+  // ln(S/S(Ri)) at u = ln(r/Ri), for the S(Ri) = shareC_ Pi of the last table
+  double lnS(double u, double tauI, double Pi) const {
+    if (constantRatios()) return beta(0.0) * u;
+    table(Pi, tauI);
+    const double h = std::log(Ro_ / Ri_) / kSteps;
+    const int k = std::min(kSteps - 1, std::max(0, int(u / h)));
+    // cubic Hermite between the nodes, with the ODE's slopes there
+    const double t = (u - k * h) / h, t2 = t * t, t3 = t2 * t;
+    return (2 * t3 - 3 * t2 + 1) * lnS_[k] + (t3 - 2 * t2 + t) * h * slope_[k] + (-2 * t3 + 3 * t2) * lnS_[k + 1] +
+           (t3 - t2) * h * slope_[k + 1];
+  }
+  // the RK4 table of ln S for (Pi, tauI), kept for the last pair asked
+  void table(double Pi, double tauI = -1.0) const {
+    if (tauI < 0.0) tauI = tauI_;
+    if (constantRatios() || (Pi == tablePi_ && tauI == tableTau_)) return;
+    const double h = std::log(Ro_ / Ri_) / kSteps, S0 = shareC_ * Pi;
+    auto f = [&](double u, double y) {
+      return beta(gradientStressState(law_, tauI * std::exp(-2.0 * u), S0 * std::exp(y), phiDilute_).state.phi);
+    };
+    lnS_.assign(kSteps + 1, 0.0);
+    slope_.assign(kSteps + 1, 0.0);
+    for (int k = 0; k < kSteps; ++k) {
+      const double u = k * h, y = lnS_[k];
+      const double k1 = f(u, y), k2 = f(u + 0.5 * h, y + 0.5 * h * k1), k3 = f(u + 0.5 * h, y + 0.5 * h * k2),
+                   k4 = f(u + h, y + h * k3);
+      slope_[k] = k1;
+      lnS_[k + 1] = y + h * (k1 + 2 * k2 + 2 * k3 + k4) / 6.0;
+    }
+    slope_[kSteps] = f(kSteps * h, lnS_[kSteps]);
+    tablePi_ = Pi, tableTau_ = tauI;
+  }
+  StressedState state(double r, double tauI, double Pi) const {
+    const double u = std::log(r / Ri_);
+    return gradientStressState(law_, tauI * std::exp(-2.0 * u), shareC_ * Pi * std::exp(lnS(u, tauI, Pi)), phiDilute_);
+  }
+  // tau/P = mu(0) at the edge, where P = S/A_gg(phiC) = Pi exp(lnS): ln tau
+  // - ln(mu0 P) falls with r (d ln S/d ln r = beta > -2)
   double bandEdge(double tauI, double Pi) const {
-    return std::min(Ro_, Ri_ * std::pow(tauI / (restStressRatio(law_) * Pi), 1.0 / (2.0 + beta_)));
+    const double mu0 = restStressRatio(law_);
+    if (constantRatios())
+      return std::min(Ro_, Ri_ * std::pow(tauI / (mu0 * Pi), 1.0 / (2.0 + beta(0.0))));
+    auto g = [&](double u) { return std::log(tauI / (mu0 * Pi)) - 2.0 * u - lnS(u, tauI, Pi); };
+    double lo = 0.0, hi = std::log(Ro_ / Ri_);
+    if (g(hi) >= 0.0) return Ro_;
+    if (g(lo) <= 0.0) return Ri_;
+    for (int it = 0; it < 100 && hi - lo > 1e-15; ++it) {
+      const double m = 0.5 * (lo + hi);
+      (g(m) > 0.0 ? lo : hi) = m;
+    }
+    return Ri_ * std::exp(0.5 * (lo + hi));
   }
   double meanPhi(double tauI, double Pi) const {
     const double edge = std::max(Ri_, bandEdge(tauI, Pi));
-    auto f = [&](double r) { return r * state(r, tauI, Pi).phi; };
+    auto f = [&](double r) { return r * state(r, tauI, Pi).state.phi; };
     const double sum = integrate(f, Ri_, edge, 32) + integrate(f, edge, Ro_, 16);
     return 2.0 * sum / (Ro_ * Ro_ - Ri_ * Ri_);
   }
@@ -390,14 +490,16 @@ class TaylorCouetteMigrationProfile {
   double omegaFrom(double r, double tauI, double Pi) const {
     const double edge = bandEdge(tauI, Pi);
     if (r >= edge) return 0.0;
-    auto f = [&](double rr) { return state(rr, tauI, Pi).gHat / (law_.timeScale() * rr); };
+    auto f = [&](double rr) { return state(rr, tauI, Pi).state.gHat / (law_.timeScale() * rr); };
     return integrate(f, r, edge, 32);
   }
   double omegaInner(double tauI) const { return omegaFrom(Ri_, tauI, innerPressure(tauI)); }
 
   const NessSunLaw& law_;
-  double phiMean_, Ri_, Ro_, beta_, phiDilute_;
+  double phiMean_, Ri_, Ro_, phiDilute_, shareC_;
   double tauI_ = 0.0, Pi_ = 0.0;
+  mutable std::vector<double> lnS_, slope_;
+  mutable double tablePi_ = -1.0, tableTau_ = -1.0;
 };
 
 /// The shape at rest of a yield-stress material (yield stress tau_y, density

@@ -365,9 +365,11 @@ int main(int argc, char** argv) {
   tm->add_option("--Ri", Ri, "inner radius [m]")->required()->check(CLI::PositiveNumber);
   tm->add_option("--Ro", Ro, "outer radius [m]")->required()->check(CLI::PositiveNumber);
   tm->add_option("--omega", omega, "inner angular velocity [rad/s]")->required()->check(CLI::PositiveNumber);
-  tm->add_option("--lambda2", lambda2, "the gradient-direction normal stress ratio of the migration model, (0, 1]")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
+  CLI::Option* lambda2Option =
+      tm->add_option("--lambda2", lambda2,
+                     "a constant gradient-direction normal stress ratio of the migration, (0, 2]; without it, the "
+                     "ratios of --coeffs' NessSunCoeffs (defaults: Morris & Boulay's 0.8, 0.5)")
+          ->check(CLI::Range(0.0, suspension::kLargestNormalStressRatio));
   tm->add_option("--foam-phi", foamPhi, "OpenFOAM solid fraction (foamDictionary -value of the phi field)");
   tm->add_option("--tol-phi", tolPhi, "fail above this relative L2 solid fraction error");
   tm->add_option("--phi-dilute", phiDilute, phiDiluteHelp)->check(CLI::Range(0.0, 1.0))->capture_default_str();
@@ -395,7 +397,13 @@ int main(int argc, char** argv) {
     const auto entries = foamEntries(transport, "NessSunCoeffs");
     // rho as the model reads it: NessSunCoeffs', else the enclosing
     // dictionary's (the VOF phase's, or the file's top level)
-    const NessSunLaw law(coefficientsFromEntries(entries),
+    NessSunCoefficients coefficients = coefficientsFromEntries(entries);
+    if (tm->parsed() && lambda2Option->count() > 0) {
+      if (!(lambda2 > 0.0)) throw std::runtime_error("--lambda2 must be > 0, got " + std::to_string(lambda2));
+      coefficients.normalStress = NormalStressRatios{};
+      coefficients.normalStress.lambda2 = lambda2;  // constant: lambda3 does not enter
+    }
+    const NessSunLaw law(coefficients,
                          materialFromEntries(entries, foamEntries(transport, phase),
                                              phase.empty() ? "the file" : phase));
     const double rho = law.material().rho;
@@ -443,8 +451,13 @@ int main(int argc, char** argv) {
     }
     if (mi->parsed()) {
       const ChannelMigrationProfile p(law, phi, G, h, phiDilute);
-      std::printf("channelMigration: mean phi %.4g, steady particle pressure P0 %.6g Pa, plug half-width %.4g m (%.1f%% of h)\n",
-                  phi, p.pressure(), p.plugHalfWidth(), 100.0 * p.plugHalfWidth() / h);
+      if (law.coefficients().normalStress.constant())
+        std::printf("channelMigration: mean phi %.4g, steady particle pressure P0 %.6g Pa, plug half-width %.4g m (%.1f%% of h)\n",
+                    phi, p.pressure(), p.plugHalfWidth(), 100.0 * p.plugHalfWidth() / h);
+      else
+        std::printf("channelMigration: mean phi %.4g, particle pressure %.6g Pa in the plug, %.6g Pa at the walls "
+                    "(the ratios vary with phi), plug half-width %.4g m (%.1f%% of h)\n",
+                    phi, p.pressure(), p.pressure(0.0), p.plugHalfWidth(), 100.0 * p.plugHalfWidth() / h);
       std::printf("  phi: centre %.5f, wall %.5f (phiC %.4g); U centre %.6g m/s\n", p.solidFraction(h),
                   p.solidFraction(0.0), law.coefficients().phiC, p.velocity(h));
       describe(law, p.solidFraction(0.0), p.shearRateAt(h), "at the wall");
@@ -452,11 +465,20 @@ int main(int argc, char** argv) {
                               [&](double y) { return p.velocity(y); });
     }
     if (tm->parsed()) {
-      // the profile refuses Ro <= Ri and lambda2 outside (0, 1], naming them
-      const TaylorCouetteMigrationProfile p(law, phi, Ri, Ro, omega, lambda2, phiDilute);
-      std::printf("taylorCouetteMigration: mean phi %.4g, lambda2 %.4g: P(r) = %.6g Pa (r/Ri)^%.4g, inner wall stress %.6g Pa, torque %.6g N (per m), sheared band to r = %.5g m (%.1f%% of the gap)\n",
-                  phi, lambda2, p.innerPressure(), (1.0 - lambda2) / lambda2, p.innerWallShearStress(),
-                  p.torquePerLength(), p.bandEdge(), 100.0 * (p.bandEdge() - Ri) / (Ro - Ri));
+      // the profile refuses Ro <= Ri, naming them
+      const TaylorCouetteMigrationProfile p(law, phi, Ri, Ro, omega, phiDilute);
+      const NormalStressRatios& q = law.coefficients().normalStress;
+      const double phiC = law.coefficients().phiC;
+      if (q.constant())
+        std::printf("taylorCouetteMigration: mean phi %.4g, lambda2 %.4g: P(r) = %.6g Pa (r/Ri)^%.4g",
+                    phi, q.lambda2, p.innerPressure(), (1.0 - q.lambda2) / q.lambda2);
+      else
+        std::printf("taylorCouetteMigration: mean phi %.4g, lambda2(phi) %.4g at phiC (%.4g at phi %.4g), "
+                    "lambda3 %.4g at phiC: P %.6g Pa at Ri, %.6g Pa at Ro",
+                    phi, q.lambda2, normalStressRatios(q, phiC, q.lambdaPhiMin).lambda2, q.lambdaPhiMin, q.lambda3,
+                    p.pressure(Ri), p.pressure(Ro));
+      std::printf(", inner wall stress %.6g Pa, torque %.6g N (per m), sheared band to r = %.5g m (%.1f%% of the gap)\n",
+                  p.innerWallShearStress(), p.torquePerLength(), p.bandEdge(), 100.0 * (p.bandEdge() - Ri) / (Ro - Ri));
       std::printf("  phi: inner wall %.5f, outer wall %.5f (phiC %.4g)\n", p.solidFraction(Ri),
                   p.solidFraction(Ro), law.coefficients().phiC);
       describe(law, p.solidFraction(Ri), p.shearRateAt(Ri), "at the inner wall");

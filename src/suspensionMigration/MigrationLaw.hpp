@@ -169,6 +169,14 @@ inline Mat normalisedAnisotropy(const ShearFrame& f, double lambda2, double lamb
   return a;
 }
 
+/// d ln(A_gg)/d phi of A_gg = 3 lambda2/(1 + lambda2 + lambda3), the
+/// gradient-direction share of the particle stress, where the ratios vary
+/// with phi (NormalStressRatios.hpp): the migration's Newton Jacobian takes
+/// the normal flux of d(P A_gg)/dn, so its slope is P' + P d ln(A_gg)/dphi
+inline double gradientShareLogSlope(double lambda2, double lambda3, double dLambda2, double dLambda3) noexcept {
+  return dLambda2 / lambda2 - (dLambda2 + dLambda3) / (1.0 + lambda2 + lambda3);
+}
+
 }  // namespace suspension
 
 #endif

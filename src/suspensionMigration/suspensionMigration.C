@@ -13,6 +13,7 @@ License
 #include "suspensionMigration.H"
 #include "NessSun.H"
 #include "suspensionViscosityModel.H"
+#include "NessSunSchema.hpp"
 #include "fvm.H"
 #include "fvc.H"
 #include "linear.H"
@@ -125,6 +126,71 @@ Foam::word Foam::functionObjects::suspensionMigration::ownerKey() const
 }
 
 
+void Foam::functionObjects::suspensionMigration::resolveRatios
+(
+    const dictionary& dict
+)
+{
+    // The ratios are the material's: NessSunCoeffs' (where demShear fit's
+    // coefficients file puts them) when it sets any, else this dictionary's
+    // constants, else the defaults (Morris & Boulay); both: the same
+    // constants, or the run stops
+    const viscosityModels::NessSun& law = model();
+    const suspension::NessSunCoefficients& c = law.law().coefficients();
+    const suspension::NormalStressRatios defaults;
+    word modelKey;
+    string modelFile;
+    for (const suspension::CoefficientSpec& k : suspension::nessSunSchema())
+    {
+        if (k.part != suspension::CoefficientPart::NormalStress) continue;
+        const string src(law.coefficientSource(k.key));
+        if (!src.empty() && src != "default" && modelKey.empty())
+        {
+            modelKey = k.key;
+            modelFile = src;
+        }
+    }
+    const bool own = dict.found("lambda2") || dict.found("lambda3");
+    if (!own)
+    {
+        ratios_ = c.normalStress;
+        ratiosSource_ = modelKey.empty()
+            ? string("the defaults, Morris & Boulay 1999")
+            : "NessSunCoeffs, " + modelFile;
+        return;
+    }
+    const scalar top = suspension::kLargestNormalStressRatio;
+    suspension::NormalStressRatios mine;
+    mine.lambda2 = readBounded(dict, "lambda2", defaults.lambda2, 0, top, true, false);
+    mine.lambda3 = readBounded(dict, "lambda3", defaults.lambda3, 0, top, true, false);
+    if (!modelKey.empty())
+    {
+        const suspension::NormalStressRatios& m = c.normalStress;
+        if (!m.constant() || m.lambda2 != mine.lambda2 || m.lambda3 != mine.lambda3)
+        {
+            const entry* e = dict.findEntry
+            (
+                dict.found("lambda2") ? "lambda2" : "lambda3", keyType::LITERAL
+            );
+            FatalIOErrorInFunction(e->stream())
+                << "The normal stress ratios are given twice: lambda2 "
+                << mine.lambda2 << ", lambda3 " << mine.lambda3 << " in "
+                << dict.name() << " (line " << e->startLineNumber()
+                << "), and the material's in NessSunCoeffs (" << modelKey
+                << " from " << modelFile.c_str() << "): lambda2 " << m.lambda2
+                << ", lambda3 " << m.lambda3
+                << (m.constant() ? "" : " at phiC, varying with phi") << nl
+                << "    They are the material's: give them once, in"
+                << " NessSunCoeffs (demShear fit's coefficients file has"
+                << " them) or here (constants), not in both" << nl
+                << exit(FatalIOError);
+        }
+    }
+    ratios_ = mine;
+    ratiosSource_ = dict.name();
+}
+
+
 void Foam::functionObjects::suspensionMigration::checkCase() const
 {
     // One migration per solid fraction field and mesh: a second would move
@@ -234,8 +300,8 @@ Foam::functionObjects::suspensionMigration::suspensionMigration
 :
     fvMeshFunctionObject(name, runTime, dict),
     phiFieldName_("alpha.particles"),
-    lambda2_(0.8),
-    lambda3_(0.5),
+    ratios_(),
+    ratiosSource_(),
     hindrance_(suspension::Hindrance::RichardsonZaki),
     hindranceExponent_(5.1),
     phiMax_(0.64),
@@ -297,8 +363,6 @@ bool Foam::functionObjects::suspensionMigration::read(const dictionary& dict)
     }
 
     phiFieldName_ = dict.getOrDefault<word>("phiField", "alpha.particles");
-    lambda2_ = readBounded(dict, "lambda2", 0.8, 0, 1, true, false);
-    lambda3_ = readBounded(dict, "lambda3", 0.5, 0, 1, true, false);
     hindranceExponent_ =
         readBounded(dict, "hindranceExponent", 5.1, 0, VGREAT, false, false);
     phiMax_ = readBounded(dict, "phiMax", 0.64, 0, 1, true, true);
@@ -373,10 +437,19 @@ bool Foam::functionObjects::suspensionMigration::read(const dictionary& dict)
     }
 
     checkCase();
+    resolveRatios(dict);
 
+    const suspension::NormalStressRatios& q = ratios_;
     Info<< type() << " " << name() << ": phiField " << phiFieldName_
-        << ", lambda2 " << lambda2_ << ", lambda3 " << lambda3_
-        << ", hindrance " << h << " (n " << hindranceExponent_ << ")"
+        << ", lambda2 " << q.lambda2 << ", lambda3 " << q.lambda3;
+    if (!q.constant())
+    {
+        Info<< " at phiC, slopes below " << q.lambda2SlopeBelow << " "
+            << q.lambda3SlopeBelow << ", above " << q.lambda2SlopeAbove
+            << " " << q.lambda3SlopeAbove << ", held outside phi ["
+            << q.lambdaPhiMin << ", " << q.lambdaPhiMax << "]";
+    }
+    Info<< " (from " << ratiosSource_.c_str() << "), hindrance " << h << " (n " << hindranceExponent_ << ")"
         << ", phiMax " << phiMax_ << ", phiDilute " << phiDilute_ << endl;
     return true;
 }
@@ -436,26 +509,26 @@ Foam::functionObjects::suspensionMigration::flowFlux() const
 }
 
 
-Foam::tmp<Foam::volSymmTensorField>
-Foam::functionObjects::suspensionMigration::anisotropy
+Foam::tmp<Foam::volTensorField>
+Foam::functionObjects::suspensionMigration::shearFrames
 (
     const volVectorField& U
 ) const
 {
-    // A = 3 Q/(1 + lambda2 + lambda3) of the local shear frame
-    tmp<volSymmTensorField> tA
+    // rows e_f, e_g, e_v of each cell's shear frame; zero where there is none
+    tmp<volTensorField> tE
     (
-        new volSymmTensorField
+        new volTensorField
         (
-            scratch("migrationAnisotropy"), mesh_,
-            dimensionedSymmTensor(dimless, Zero),
+            scratch("migrationShearFrame"), mesh_,
+            dimensionedTensor(dimless, Zero),
             calculatedFvPatchScalarField::typeName
         )
     );
-    volSymmTensorField& A = tA.ref();
+    volTensorField& E = tE.ref();
     const tmp<volTensorField> tgradU(fvc::grad(U));
     const volTensorField& gradU = tgradU();
-    forAll(A, celli)
+    forAll(E, celli)
     {
         const tensor& T = gradU[celli];  // T_ij = d_i U_j = L_ji
         const suspension::Mat L
@@ -464,22 +537,79 @@ Foam::functionObjects::suspensionMigration::anisotropy
             {{T.xy(), T.yy(), T.zy()}},
             {{T.xz(), T.yz(), T.zz()}}
         }};
+        const suspension::ShearFrame f(suspension::shearFrame(L));
+        if (f.defined)
+        {
+            E[celli] = tensor
+            (
+                f.flow[0], f.flow[1], f.flow[2],
+                f.gradient[0], f.gradient[1], f.gradient[2],
+                f.vorticity[0], f.vorticity[1], f.vorticity[2]
+            );
+        }
+    }
+    return tE;
+}
+
+
+void Foam::functionObjects::suspensionMigration::stressShape
+(
+    const Frame& fr,
+    const volScalarField& alpha,
+    Iterate& it,
+    volScalarField& dLnA
+) const
+{
+    // A = 3 Q/(1 + lambda2 + lambda3) of the local shear frame, the ratios
+    // at the cell's phi (NormalStressRatios.hpp); where they are constant,
+    // once per call
+    const bool constant = ratios_.constant();
+    dLnA = dimensionedScalar(dimless, Zero);
+    if (it.shaped && constant)
+    {
+        return;
+    }
+    forAll(it.A, celli)
+    {
+        const tensor& e = fr.E[celli];
+        suspension::ShearFrame f;
+        f.defined = magSqr(e) > 0;
+        for (direction i = 0; i < 3; ++i)
+        {
+            f.flow[i] = e(0, i);
+            f.gradient[i] = e(1, i);
+            f.vorticity[i] = e(2, i);
+        }
+        const suspension::RatiosAt r = suspension::normalStressRatios
+        (
+            ratios_, fr.phiC, alpha[celli]
+        );
         const suspension::Mat a = suspension::normalisedAnisotropy
         (
-            suspension::shearFrame(L), lambda2_, lambda3_
+            f, r.lambda2, r.lambda3
         );
-        A[celli] = symmTensor
+        it.A[celli] = symmTensor
         (
             a[0][0], a[0][1], a[0][2], a[1][1], a[1][2], a[2][2]
         );
+        if (f.defined && !constant)
+        {
+            dLnA[celli] = suspension::gradientShareLogSlope
+            (
+                r.lambda2, r.lambda3, r.dLambda2, r.dLambda3
+            );
+        }
     }
-    forAll(A.boundaryField(), patchi)
+    forAll(it.A.boundaryField(), patchi)
     {
-        fvPatchSymmTensorField& Ap = A.boundaryFieldRef()[patchi];
+        fvPatchSymmTensorField& Ap = it.A.boundaryFieldRef()[patchi];
         Ap = Ap.patchInternalField();
     }
-    A.correctBoundaryConditions();
-    return tA;
+    it.A.correctBoundaryConditions();
+    it.ASf = mesh_.Sf() & linearInterpolate(it.A);
+    it.ASn = it.ASf & fr.nHat;
+    it.divAS = linearInterpolate(fvc::surfaceIntegrate(it.ASf)) & mesh_.Sf();
+    it.shaped = true;
 }
 
 
@@ -492,11 +622,8 @@ Foam::functionObjects::suspensionMigration::Frame::Frame
 :
     law(law),
     F(owner.flowFlux()),
-    A(owner.anisotropy(U)),
+    E(owner.shearFrames(U)),
     nHat(owner.mesh_.Sf()/owner.mesh_.magSf()),
-    ASf(owner.mesh_.Sf() & linearInterpolate(A)),
-    ASn(ASf & nHat),
-    divAS(linearInterpolate(fvc::surfaceIntegrate(ASf)) & owner.mesh_.Sf()),
     strainRate(law.strainRate()),
     mobility
     (
@@ -539,6 +666,34 @@ Foam::functionObjects::suspensionMigration::Iterate::Iterate
     (
         owner.scratch("Kmigration"), owner.mesh_,
         dimensionedScalar(dimArea/dimTime, Zero)
+    ),
+    A
+    (
+        owner.scratch("migrationAnisotropy"), owner.mesh_,
+        dimensionedSymmTensor(dimless, Zero),
+        calculatedFvPatchScalarField::typeName
+    ),
+    ASf
+    (
+        owner.scratch("migrationASf"), owner.mesh_,
+        dimensionedVector(dimArea, Zero)
+    ),
+    ASn
+    (
+        owner.scratch("migrationASn"), owner.mesh_,
+        dimensionedScalar(dimArea, Zero)
+    ),
+    divAS
+    (
+        owner.scratch("migrationDivAS"), owner.mesh_,
+        dimensionedScalar(dimLength, Zero)
+    ),
+    shaped(false),
+    slope
+    (
+        owner.scratch("migrationJacobianSlope"), owner.mesh_,
+        dimensionedScalar(dimPressure, Zero),
+        calculatedFvPatchScalarField::typeName
     )
 {}
 
@@ -600,6 +755,15 @@ void Foam::functionObjects::suspensionMigration::migrationFluxes
     it.dPdPhi.correctBoundaryConditions();
     it.f.correctBoundaryConditions();
 
+    // A at this phi, and the Jacobian's slope of P A_gg
+    volScalarField dLnA
+    (
+        scratch("migrationLogSlopeOfA"), mesh_,
+        dimensionedScalar(dimless, Zero), calculatedFvPatchScalarField::typeName
+    );
+    stressShape(fr, alpha, it, dLnA);
+    it.slope = it.dPdPhi + it.P*dLnA;
+
     // j_f = -M_f [(n.A_f.n) snGrad(P) |S_f| + (tangential part of A_f S_f).
     // grad(P)_f + P_f div(A)_f . S_f], and K_f = M_f n.A_f.n of its normal
     // part -K_f snGrad(P) |S_f| (in m2/s per Pa of P', which the Jacobian
@@ -607,11 +771,11 @@ void Foam::functionObjects::suspensionMigration::migrationFluxes
     const surfaceScalarField Mf(fr.mobility*linearInterpolate(it.f));
     it.J = -Mf*
     (
-        fr.ASn*fvc::snGrad(it.P)
-      + ((fr.ASf - fr.ASn*fr.nHat) & linearInterpolate(fvc::grad(it.P)))
-      + linearInterpolate(it.P)*fr.divAS
+        it.ASn*fvc::snGrad(it.P)
+      + ((it.ASf - it.ASn*fr.nHat) & linearInterpolate(fvc::grad(it.P)))
+      + linearInterpolate(it.P)*it.divAS
     );
-    it.K = Mf*(fr.ASn/mesh_.magSf())
+    it.K = Mf*(it.ASn/mesh_.magSf())
         *dimensionedScalar("perPa", dimPressure, 1);
     // no particle flux through walls, inlets or outlets (coupled patches
     // carry theirs)
@@ -635,7 +799,9 @@ Foam::functionObjects::suspensionMigration::pressureJacobian
 {
     // -div(j) linearised: laplacian(K, P' dAlpha) with P' = dP/dphi in each
     // cell, the exact Jacobian of the normal flux K_f (P_N - P_P)|S_f|/d,
-    // assembled as fvm::laplacian with its columns scaled by P'
+    // assembled as fvm::laplacian with its columns scaled by P'; where the
+    // ratios vary with phi, P' + P d ln(A_gg)/dphi (the slope of P A_gg,
+    // whose gradient drives the flux along the shear's gradient direction)
     tmp<fvScalarMatrix> tjac
     (
         fvm::laplacian(it.K, dAlpha, "laplacian(Kmigration,dAlpha)")
@@ -643,7 +809,7 @@ Foam::functionObjects::suspensionMigration::pressureJacobian
     fvScalarMatrix& jac = tjac.ref();
     const labelUList& own = mesh_.owner();
     const labelUList& nei = mesh_.neighbour();
-    const scalarField& dP = it.dPdPhi.primitiveField();
+    const scalarField& dP = it.slope.primitiveField();
     scalarField& lower = jac.lower();  // first: a copy of upper
     scalarField& upper = jac.upper();
     forAll(upper, facei)
@@ -657,7 +823,7 @@ Foam::functionObjects::suspensionMigration::pressureJacobian
         const labelUList& fc = mesh_.boundary()[patchi].faceCells();
         scalarField& ic = jac.internalCoeffs()[patchi];
         scalarField& bc = jac.boundaryCoeffs()[patchi];
-        const fvPatchScalarField& dPp = it.dPdPhi.boundaryField()[patchi];
+        const fvPatchScalarField& dPp = it.slope.boundaryField()[patchi];
         const scalarField dPn
         (
             dPp.coupled() ? dPp.patchNeighbourField() : tmp<scalarField>(dPp)
@@ -980,7 +1146,7 @@ bool Foam::functionObjects::suspensionMigration::execute()
 
     if (writeFields_)
     {
-        particleStress_.ref() = -it.P*fr.A;
+        particleStress_.ref() = -it.P*it.A;
         particleFlux_.ref() = fvc::reconstruct(it.J);
     }
 

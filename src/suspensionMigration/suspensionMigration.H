@@ -81,8 +81,8 @@ Usage
             type            suspensionMigration;
             libs            ("libsuspensionMigration.so");
             // phiField     alpha.particles;
-            // lambda2      0.8;
-            // lambda3      0.5;
+            // lambda2      0.8;    // only where NessSunCoeffs does not
+            // lambda3      0.5;    // give the ratios (see below)
             // hindrance    RichardsonZaki;  // or MorrisBoulay
             // hindranceExponent 5.1;
             // phiMax       0.64;
@@ -103,8 +103,8 @@ Usage
     \table
         Property    | Description                                    | Default
         phiField    | the solid fraction (the NessSun model's)       | alpha.particles
-        lambda2     | gradient-direction normal stress ratio, (0, 1] | 0.8
-        lambda3     | vorticity-direction normal stress ratio, (0, 1]| 0.5
+        lambda2     | gradient-direction normal stress ratio, (0, 2] | NessSunCoeffs'
+        lambda3     | vorticity-direction normal stress ratio, (0, 2]| NessSunCoeffs'
         hindrance   | RichardsonZaki (1-phi)^n or MorrisBoulay (1-phi/phiMax)(1-phi)^(n-1) | RichardsonZaki
         hindranceExponent | n, >= 0                                  | 5.1
         phiMax      | upper bound of phi, (0, 1), above the initial phi | 0.64
@@ -118,6 +118,15 @@ Usage
     The material (d, rho, nuFluid) and the law come from the case's
     NessSunCoeffs: the run stops if transportModel is not NessSun.
 
+    The normal stress ratios are the material's too: NessSunCoeffs'
+    lambda2, lambda3 and their slopes in phi (src/rheology/
+    NormalStressRatios.hpp; demShear fit writes them into the coefficients
+    file a case #include's there; defaults Morris & Boulay's 0.8 and 0.5).
+    Which source is used: NessSunCoeffs' when it sets any of them (the case's
+    calibration), else this dictionary's lambda2, lambda3 (constants), else
+    the defaults; where both set them they must agree (the same constants),
+    else the run stops naming both files. The log says which was used.
+
 SourceFiles
     suspensionMigration.C
 
@@ -130,6 +139,7 @@ SourceFiles
 #include "volFields.H"
 #include "surfaceFields.H"
 #include "MigrationLaw.hpp"
+#include "NormalStressRatios.hpp"
 #include "fvMatricesFwd.H"
 #include "convectionScheme.H"
 
@@ -152,8 +162,11 @@ class suspensionMigration
     // Private Data
 
         word phiFieldName_;
-        scalar lambda2_;
-        scalar lambda3_;
+        //- lambda2(phi), lambda3(phi): the NessSun model's (the material's
+        //- calibration), or this dictionary's constants (resolveRatios)
+        suspension::NormalStressRatios ratios_;
+        //- Where they came from, for the log
+        string ratiosSource_;
         suspension::Hindrance hindrance_;
         scalar hindranceExponent_;
         scalar phiMax_;
@@ -190,17 +203,14 @@ class suspensionMigration
     // The steps of a call
 
         //- What a call holds fixed over its Newton iterations: the flow's
-        //- flux (flowFlux), the shear frame's A = 3Q/(1 + lambda2 +
-        //- lambda3) and its face products, the strain rate, the mobility
+        //- flux (flowFlux), each cell's shear frame E (rows e_f, e_g, e_v;
+        //- zero where the flow is not a shear), the strain rate, the mobility
         struct Frame
         {
             const viscosityModels::NessSun& law;
             const surfaceScalarField F;
-            const volSymmTensorField A;
+            const volTensorField E;
             const surfaceVectorField nHat;
-            const surfaceVectorField ASf;     //- S_f . A_f
-            const surfaceScalarField ASn;     //- n.A_f.n |S_f|
-            const surfaceScalarField divAS;   //- div(A)_f . S_f
             const tmp<volScalarField> strainRate;
             const dimensionedScalar mobility; //- 2 a^2/(9 etaF)
             const scalar phiC;
@@ -221,6 +231,15 @@ class suspensionMigration
             volScalarField f;        //- the hindrance
             surfaceScalarField J;    //- the migration flux [m3/s]
             surfaceScalarField K;    //- M n.A.n of its normal part
+            //- A = 3Q/(1 + lambda2 + lambda3) at the iterate's phi, and its
+            //- face products (once per call where the ratios are constant)
+            volSymmTensorField A;
+            surfaceVectorField ASf;  //- S_f . A_f
+            surfaceScalarField ASn;  //- n.A_f.n |S_f|
+            surfaceScalarField divAS;//- div(A)_f . S_f
+            bool shaped;             //- A is set for this call
+            //- The Jacobian's slope: dP/dphi + P d ln(A_gg)/dphi [Pa]
+            volScalarField slope;
             explicit Iterate(const suspensionMigration& owner);
         };
 
@@ -242,8 +261,21 @@ class suspensionMigration
         //- The flow's flux, the two sides of each cyclic pair made opposite
         tmp<surfaceScalarField> flowFlux() const;
 
-        //- A of each cell's shear frame (MigrationLaw.hpp)
-        tmp<volSymmTensorField> anisotropy(const volVectorField& U) const;
+        //- Each cell's shear frame (MigrationLaw.hpp) as the rows of E
+        tmp<volTensorField> shearFrames(const volVectorField& U) const;
+
+        //- The iterate's A, its face products and d ln(A_gg)/dphi at alpha
+        void stressShape
+        (
+            const Frame& fr,
+            const volScalarField& alpha,
+            Iterate& it,
+            volScalarField& dLnA
+        ) const;
+
+        //- At start-up: the ratios from the NessSun model's coefficients or
+        //- this dictionary, refusing the two where they disagree
+        void resolveRatios(const dictionary& dict);
 
         //- The migration's P of one state: the law's times the dilute factor
         scalar migrationPressure

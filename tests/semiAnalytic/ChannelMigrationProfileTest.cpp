@@ -5,6 +5,7 @@
 // rest with PQS = P0, the mean must be the one asked for, and U' = -gammaDot.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "Profiles.hpp"
@@ -91,4 +92,34 @@ TEST(ChannelMigrationProfile, BelowPhiDiluteThePressureGoesToZeroWithPhi) {
   EXPECT_GT(below, 5);
   const ChannelMigrationProfile q(law, 0.2, G, h, 0.0);
   EXPECT_EQ(q.solidFraction(0.0), 0.0);
+}
+
+// Ratios that vary with phi: the steady state has a uniform gradient-direction
+// particle stress -Sigma_yy = 3 lambda2 P/(1 + lambda2 + lambda3), with the
+// ratios at each point's phi written out here from the calibration's lines,
+// not P; P itself then varies across the gap.
+TEST(ChannelMigrationProfile, WithRatiosVaryingInPhiSigmaYYIsUniform) {
+  const NessSunLaw law = calibratedRatiosMaterial(1.0);
+  const double h = 5e-3, G = 0.007, phiC = 0.585;
+  const ChannelMigrationProfile p(law, 0.5, G, h);
+  auto share = [&](double phi) {
+    const double x = std::min(std::max(phi, 0.47), 0.65) - phiC;
+    const double l2 = x < 0 ? 1.05 + 2.34 * x : 1.05 + 1.14 * x, l3 = x < 0 ? 0.906 + 3.77 * x : 0.906 - 0.067 * x;
+    return 3 * l2 / (1 + l2 + l3);
+  };
+  const double Sigma = share(phiC) * p.pressure();
+  double Pmin = 1e300, Pmax = 0;
+  for (int k = 0; k <= 40; ++k) {
+    const double s = h * k / 40.0;
+    if (s <= p.plugHalfWidth()) continue;
+    const double phi = p.solidFraction(h - s), gd = p.shearRateAt(s), P = law.pressure(phi, gd);
+    EXPECT_NEAR(share(phi) * P / Sigma, 1.0, 1e-9) << "s " << s << " phi " << phi;
+    EXPECT_NEAR(law.shearStress(phi, gd) / (law.material().rho * G * s), 1.0, 1e-7) << "s " << s;
+    Pmin = std::min(Pmin, P), Pmax = std::max(Pmax, P);
+  }
+  EXPECT_GT(Pmax / Pmin - 1.0, 1e-3);  // not uniform
+  const int n = 20000;
+  double sum = 0.0;
+  for (int k = 0; k <= n; ++k) sum += (k == 0 || k == n ? 0.5 : 1.0) * p.solidFraction(h * k / n);
+  EXPECT_NEAR(sum / n, 0.5, 2e-6);
 }

@@ -6,6 +6,7 @@
 // solves with.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "Profiles.hpp"
@@ -17,13 +18,22 @@ namespace {
 
 const double Ri = 0.01, Ro = 0.03;
 
+/// the law with constant ratios lambda2 (and lambda3 0.5)
+NessSunLaw withLambda2(const NessSunLaw& law, double lambda2) {
+  NessSunCoefficients c = law.coefficients();
+  c.normalStress = NormalStressRatios{};
+  c.normalStress.lambda2 = lambda2;
+  return NessSunLaw(c, law.material());
+}
+
 }  // namespace
 
 TEST(TaylorCouetteMigrationProfile, TheParticleStressIsInRadialBalance) {
   const NessSunLaw law = tutorialMaterial();
   for (double lambda2 : {0.8, 0.5, 1.0})
     for (double phiMean : {0.45, 0.55}) {
-      const TaylorCouetteMigrationProfile p(law, phiMean, Ri, Ro, 1.0, lambda2);
+      const NessSunLaw withRatio = withLambda2(law, lambda2);
+      const TaylorCouetteMigrationProfile p(withRatio, phiMean, Ri, Ro, 1.0);
       // Sigma_rr = -lambda2 Pi, Sigma_tt = -Pi with Pi = 3P/(1 + lambda2 +
       // lambda3): d Sigma_rr/dr + (Sigma_rr - Sigma_tt)/r = 0, with P from
       // the law at the profile's own (phi, gammaDot), times the migration's
@@ -55,7 +65,7 @@ TEST(TaylorCouetteMigrationProfile, TorqueMeanAndRotation) {
   const NessSunLaw law = tutorialMaterial();
   for (double omega : {1.0, 30.0})
     for (double phiMean : {0.45, 0.55}) {
-      const TaylorCouetteMigrationProfile p(law, phiMean, Ri, Ro, omega, 0.8);
+      const TaylorCouetteMigrationProfile p(law, phiMean, Ri, Ro, omega);
       const double edge = p.bandEdge();
       // sigma_rtheta r^2 uniform in the band, from the law forwards
       const double T = p.innerWallShearStress() * Ri * Ri;
@@ -95,11 +105,51 @@ TEST(TaylorCouetteMigrationProfile, TorqueMeanAndRotation) {
 TEST(TaylorCouetteMigrationProfile, ParticlesLeaveTheInnerCylinder) {
   // migration runs down the shear-rate gradient: phi rises outwards
   const NessSunLaw law = tutorialMaterial();
-  const TaylorCouetteMigrationProfile p(law, 0.5, Ri, Ro, 1.0, 0.8);
+  const TaylorCouetteMigrationProfile p(law, 0.5, Ri, Ro, 1.0);
   EXPECT_LT(p.solidFraction(Ri), 0.5);
   EXPECT_GT(p.solidFraction(Ro), 0.5);
   for (int k = 0; k < 20; ++k) {
     const double r = Ri + (Ro - Ri) * k / 20.0;
     EXPECT_LE(p.solidFraction(r), p.solidFraction(r + (Ro - Ri) / 20.0) + 1e-12) << "r " << r;
   }
+}
+
+// Ratios that vary with phi: S = -Sigma_rr = A_gg P with A_gg = 3 lambda2/(1
+// + lambda2 + lambda3) and Sigma_thetatheta = -S/lambda2 (the ratios at the
+// profile's own phi, from the calibration's lines written out here) satisfy
+// dS/dr + (S - S/lambda2)/r = 0 in the band, by central differences of the
+// law's P at the profile's state; the mean is the one asked for.
+TEST(TaylorCouetteMigrationProfile, WithRatiosVaryingInPhiTheStressIsInRadialBalance) {
+  const NessSunLaw law = calibratedRatiosMaterial();
+  const double phiC = 0.585;
+  auto ratios = [&](double phi, double& l2, double& l3) {
+    const double x = std::min(std::max(phi, 0.47), 0.65) - phiC;
+    l2 = x < 0 ? 1.05 + 2.34 * x : 1.05 + 1.14 * x;
+    l3 = x < 0 ? 0.906 + 3.77 * x : 0.906 - 0.067 * x;
+  };
+  const TaylorCouetteMigrationProfile p(law, 0.5, Ri, Ro, 1.0);
+  auto S = [&](double r) {
+    const double phi = p.solidFraction(r), t = phi / 0.25;
+    double l2, l3;
+    ratios(phi, l2, l3);
+    const double P = (phi < 0.25 ? t * t * (6 - 8 * t + 3 * t * t) : 1.0) * law.pressure(phi, p.shearRateAt(r));
+    return 3 * l2 / (1 + l2 + l3) * P;
+  };
+  ASSERT_GE(p.bandEdge(), Ro);  // sheared across the gap at this rotation
+  for (int k = 1; k < 20; ++k) {
+    const double r = Ri + (Ro - Ri) * k / 20.0, dr = 1e-5;
+    double l2, l3;
+    ratios(p.solidFraction(r), l2, l3);
+    const double balance = (S(r + dr) - S(r - dr)) / (2 * dr) + (S(r) - S(r) / l2) / r;
+    EXPECT_NEAR(balance / (S(r) / r), 0.0, 1e-5) << "r " << r << " phi " << p.solidFraction(r);
+  }
+  const int n = 4000;
+  double sum = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    const double r = Ri + (Ro - Ri) * k / n;
+    sum += (k == 0 || k == n ? 0.5 : 1.0) * r * p.solidFraction(r);
+  }
+  EXPECT_NEAR(2 * sum * (Ro - Ri) / n / (Ro * Ro - Ri * Ri), 0.5, 1e-5);
+  // the rotation of the inner cylinder
+  EXPECT_NEAR(p.omega(Ri), 1.0, 1e-9);
 }

@@ -4,7 +4,12 @@ set(check ${CMAKE_CURRENT_SOURCE_DIR}/checkMigration)
 function(bad_migration name pattern)
   add_test(NAME openfoam.migration.badInput.${name} COMMAND ${check} --expect-fail ${pattern} ${ARGN})
 endfunction()
-bad_migration(lambda2AboveOne "Entry 'lambda2' = 1.5 .*out of range" lambda2=1.5)
+bad_migration(lambda2AboveTwo "Entry 'lambda2' = 2.5 .*out of range" lambda2=2.5)
+# the ratios are the material's: NessSunCoeffs' and the function object's
+# must not disagree; the model checks its own
+bad_migration(ratiosGivenTwice "The normal stress ratios are given twice: lambda2 0.8, lambda3 0.5 in .*and the material's in NessSunCoeffs \\(lambda2 from constant/transportProperties\\): lambda2 1," coeff:lambda2=1.0 lambda2=0.8)
+bad_migration(ratiosGivenTwiceVarying "given twice: .*lambda2 0.8, lambda3 0.5 at phiC, varying with phi" coeff:lambda2SlopeBelow=1 lambda3=0.5)
+bad_migration(ratiosNegativeAtLowPhi "lambda3 is -1.84 at phi = 0 .*must stay in \\(0, 2\\]" coeff:lambda3SlopeBelow=4)
 bad_migration(lambda3Zero "Entry 'lambda3' = 0 .*out of range" lambda3=0)
 bad_migration(negativeExponent "Entry 'hindranceExponent' = -1 .*out of range" hindranceExponent=-1)
 bad_migration(unknownHindrance "Unknown hindrance Stokes in" hindrance=Stokes)
@@ -47,3 +52,16 @@ add_test(NAME openfoam.migration.clearWallLayer COMMAND ${open} -clear-wall 0.2 
 add_test(NAME openfoam.migration.clearWallLayerLongSteps COMMAND ${open} -clear-wall 0.2 -dt 20 -U0 2.5e-5)
 add_test(NAME openfoam.migration.clearInflow COMMAND ${open} -phi-in 0 -clear-wall 0.1)
 add_test(NAME openfoam.migration.fillingClearChannel COMMAND ${open} -phi 0 -phi-in 0.5 -solver pimpleFoam -dt 1)
+
+# The round trip of the normal stress ratios: demShear fit on a table whose
+# ratios lie on lines worked by hand (tests/demShear/inputs/ratioLines.csv:
+# lambda2 = 1 + 2 (phi - 0.58) below phiC = 0.58, 1 + (phi - 0.58) above;
+# lambda3 = 0.9 + 4 (phi - 0.58), 0.9 + 0.5 (phi - 0.58); inertial rows far
+# off, which the fit leaves out), its coefficients file #include'd in
+# NessSunCoeffs, and the function object taking those lines from there
+if(TARGET demShear)
+  set(in ${PROJECT_SOURCE_DIR}/tests/demShear/inputs)
+  add_test(NAME openfoam.migration.calibratedRatiosRoundTrip
+           COMMAND sh -c "d=$(mktemp -d) && $0 fit --table $1 --start $2 --output $d/nessSunCoeffs > $d/fit.txt && $3 --expect-log 'lambda2 1, lambda3 0.9 at phiC, slopes below 2 4, above 1 0.5, held outside phi \\[0.46, 0.66\\] \\(from NessSunCoeffs, constant/nessSunCoeffs\\)' include:$d/nessSunCoeffs; s=$?; rm -rf $d; exit $s"
+                   $<TARGET_FILE:demShear> ${in}/ratioLines.csv ${in}/phiC058.coeffs ${check})
+endif()

@@ -146,3 +146,15 @@ TEST(MigrationLaw, DilutePressureFactor) {
   EXPECT_NEAR(dilutePressureFactor(pd * (1 - 1e-9), pd).slope, 0.0, 1e-6);
   for (double phi : {0.0, 0.1, 0.5}) EXPECT_EQ(dilutePressureFactor(phi, 0.0).value, 1.0) << phi;
 }
+
+// d ln(A_gg)/d phi against a central difference of A_gg = 3 lambda2/(1 +
+// lambda2 + lambda3) with lambda2 = 0.9 + 2 (phi - 0.5), lambda3 = 0.6 + 4 (phi - 0.5)
+TEST(MigrationLaw, GradientShareLogSlope) {
+  auto share = [](double phi) {
+    const double l2 = 0.9 + 2 * (phi - 0.5), l3 = 0.6 + 4 * (phi - 0.5);
+    return 3 * l2 / (1 + l2 + l3);
+  };
+  const double h = 1e-6, numeric = (std::log(share(0.5 + h)) - std::log(share(0.5 - h))) / (2 * h);
+  EXPECT_NEAR(suspension::gradientShareLogSlope(0.9, 0.6, 2.0, 4.0), numeric, 1e-8);
+  EXPECT_EQ(suspension::gradientShareLogSlope(0.8, 0.5, 0.0, 0.0), 0.0);
+}

@@ -86,6 +86,12 @@ add_test(NAME tutorials.TaylorCouetteMigration.lambda2 COMMAND ${run} TaylorCoue
 # 1.2e-3 and 2.4e-3)
 add_test(NAME tutorials.TaylorCouetteMigration.pimpleFoam COMMAND ${run} TaylorCouetteMigration phi55 -solver pimpleFoam -cells 40 -iterations 6000 -tol-phi 3e-3 -tol-u 5e-3 -tol-mass 1e-10)
 add_test(NAME tutorials.TaylorCouetteMigration.parallel COMMAND ${run} TaylorCouetteMigration phi55 -cells 40 -iterations 6000 -parallel -tol-phi 3e-3 -tol-u 5e-3 -tol-mass 2e-9)
+# with the normal stress ratios demShear fit gives on the regime map
+# (lambda2(phi), lambda3(phi), #include'd in NessSunCoeffs) against the
+# semi-analytic profile that integrates their radial balance (measured
+# 1.0e-3 and 2.1e-3; the constant 0.8 moves the inner wall's phi from 0.389
+# to 0.382)
+add_test(NAME tutorials.TaylorCouetteMigration.calibrated COMMAND ${run} TaylorCouetteMigration phi55 -lambdas calibrated -cells 40 -iterations 6000 -tol-phi 3e-3 -tol-u 5e-3 -tol-mass 1e-10)
 
 # The decomposed runs take two cores each: ctest -j2 runs them alone, not
 # beside another (two mpirun jobs on two cores poll each other to a crawl)
@@ -103,6 +109,8 @@ function(bad_option name pattern)
 endfunction()
 bad_option(cellsWithoutValue "-cells needs a value: a whole number >= 1" channel -cells)
 bad_option(cellsNotANumber "-cells abc: allowed a whole number >= 1" channelMigration -cells abc)
-bad_option(lambda2AboveOne "-lambda2 1.5: allowed a number in \\(0, 1\\]" TaylorCouetteMigration -lambda2 1.5)
+bad_option(lambda2AboveTwo "-lambda2 2.5: allowed a number in \\(0, 2\\]" TaylorCouetteMigration -lambda2 2.5)
+bad_option(lambdasUnknown "-lambdas measured: allowed constant or calibrated" TaylorCouetteMigration -lambdas measured)
+bad_option(lambda2WithCalibrated "-lambda2 and -lambdas calibrated: .*give one of them" TaylorCouetteMigration -lambdas calibrated -lambda2 0.8)
 bad_option(refineZero "-refine 0: allowed a number > 0" slumpFlow -refine 0)
 bad_option(verifyToleranceWord "-tol fast: allowed a number > 0 or auto" demShear -tol fast)

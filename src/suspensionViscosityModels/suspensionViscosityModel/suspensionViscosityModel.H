@@ -289,6 +289,15 @@ public:
             return uniformPhi_.valid();
         }
 
+        //- Where a coefficient came from: "default" (not given), or the
+        //- file that sets it (the case's, or an #include'd one, relative to
+        //- the case); empty for a keyword the model does not read
+        string coefficientSource(const word& key) const
+        {
+            const auto iter = sources_.cfind(key);
+            return iter.found() ? iter.val() : string();
+        }
+
         //- The strain rate of the last correct() [1/s]
         const volScalarField& lastStrainRate() const
         {
