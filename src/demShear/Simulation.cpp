@@ -382,18 +382,15 @@ void Simulation::writeResults() const {
   // balance model. N1 = sigma_xx - sigma_yy, N2 = sigma_yy - sigma_zz, by
   // part; lambda2 = sigma_yy/sigma_xx and lambda3 = sigma_zz/sigma_xx (Sigma_p
   // = -(3P/(1 + lambda2 + lambda3)) diag(1, lambda2, lambda3) in that frame),
-  // of the total and of each part, each a ratio of means with the error of
-  // the linearised ratio (the block error of sigma_kk - lambda sigma_xx over
-  // |mean sigma_xx|, which keeps the two series' correlation).
+  // of the total and of each part (analysis/Stress.hpp normalStressRatio).
   j["N1Hat"] = shear([](const Mat3& m) { return m(0, 0) - m(1, 1); }, nullptr);
   j["N2Hat"] = shear([](const Mat3& m) { return m(1, 1) - m(2, 2); }, nullptr);
   auto ratios = [&](auto part) {
-    const MeanError xx = series([&](const Sample& s) { return part(s)(0, 0); });
+    std::vector<Mat3> m;
+    for (const Sample* s : steady) m.push_back(part(*s));
     auto ratio = [&](int k) {
-      const MeanError kk = series([&](const Sample& s) { return part(s)(k, k); });
-      const double r = kk.mean / xx.mean;
-      const MeanError lin = series([&](const Sample& s) { return part(s)(k, k) - r * part(s)(0, 0); });
-      return nlohmann::json{{"mean", num(r)}, {"error", num(lin.error / std::fabs(xx.mean))}};
+      const MeanError r = normalStressRatio(m, k);
+      return nlohmann::json{{"mean", num(r.mean)}, {"error", num(r.error)}};
     };
     return nlohmann::json{{"lambda2", ratio(1)}, {"lambda3", ratio(2)}};
   };

@@ -68,6 +68,12 @@ add_test(NAME demShear.badInput.microstructureNotASummary
 set(in ${CMAKE_CURRENT_SOURCE_DIR}/inputs)
 add_test(NAME demShear.badInput.fitWithoutRows
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "headerOnly.csv: no data rows .*the table is empty" ${ds} fit --table ${in}/headerOnly.csv --fit alphaHardF)
+# the normal stress ratios: asked for (--ratios linear) of a table without
+# them, refused; the inertial rows alone cannot constrain them
+add_test(NAME demShear.badInput.fitRatiosWithoutColumns
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "twoRows.csv has no lambda2, lambda3 values .*--ratios linear needs them" ${ds} fit --table ${in}/twoRows.csv --ratios linear)
+add_test(NAME demShear.badInput.fitRatiosInertialOnly
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "0 point\\(s\\) of the table have lambda2, lambda3 and St <= 0.01" ${ds} fit --table ${in}/ratioLines.csv --ratios constant --ratio-st-max 0.01)
 add_test(NAME demShear.badInput.fitDuplicateRow
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "duplicateRow.csv:4: the state point phi=0.5.* is already on line 2" ${ds} fit --table ${in}/duplicateRow.csv --fit alphaHardF)
 add_test(NAME demShear.badInput.verifyCommentsOnlyCoefficients

@@ -9,6 +9,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
+#include <vector>
+
+#include "BlockAverage.hpp"
 
 #include "../physics/ForceField.hpp"
 #include "../state/Box.hpp"
@@ -45,6 +49,22 @@ inline StressSample stressSample(const PairSums& s, const Particles& p, const Le
 inline Mat3 fabric(const Mat3& sumNN, long count) {
   if (count == 0) return Mat3::Zero();
   return sumNN / double(count) - Mat3::Identity() / 3.0;
+}
+
+/// The normal stress ratio sigma_kk/sigma_xx of a run (the suspension
+/// balance model's lambda2, k = y, and lambda3, k = z; sigma tension
+/// positive, so both are positive for a compressive particle stress): the
+/// ratio of the steady means, its error the block error of the linearised
+/// ratio, sigma_kk - r sigma_xx, over |mean sigma_xx| (which keeps the two
+/// series' correlation: a constant ratio has no error however the stresses
+/// fluctuate)
+inline MeanError normalStressRatio(const std::vector<Mat3>& steady, int k) {
+  std::vector<double> xx, kk;
+  for (const Mat3& m : steady) xx.push_back(m(0, 0)), kk.push_back(m(k, k));
+  const double xxMean = blockAverage(xx).mean, r = blockAverage(kk).mean / xxMean;
+  std::vector<double> lin;
+  for (std::size_t i = 0; i < xx.size(); ++i) lin.push_back(kk[i] - r * xx[i]);
+  return {r, blockAverage(lin).error / std::fabs(xxMean)};
 }
 
 }  // namespace demShear

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 #include <set>
+#include <stdexcept>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -26,8 +27,8 @@ CLI::App* FitCommand::add(CLI::App& app) {
   fit->add_flag("--split", splitResiduals, "fit the contact and fluid parts of sigma separately (and P), not total sigma");
   ratiosOption = fit->add_option("--ratios", ratios,
                                  "the normal stress ratios lambda2, lambda3 of the migration: linear (a line in phi on "
-                                 "each side of phiC), constant, or held (the start's); without the table's lambda "
-                                 "columns, held")
+                                 "each side of phiC), constant, or held (the start's); not given: linear where the "
+                                 "table constrains it, else held")
                      ->check(CLI::IsMember({"linear", "constant", "held"}))
                      ->capture_default_str();
   ratioStMax = kRatioStMax;
@@ -51,7 +52,16 @@ RatioFitResult FitCommand::fitRatios(const std::vector<FlowPoint>& data,
     std::printf("demShear fit: %s has no lambda2, lambda3 columns: the normal stress ratios are held\n", table.c_str());
     form = RatioForm::Held;
   }
-  const RatioFitResult f = fitNormalStressRatios(data, c.normalStress, c.phiC, form, ratioStMax);
+  RatioFitResult f;
+  try {
+    f = fitNormalStressRatios(data, c.normalStress, c.phiC, form, ratioStMax);
+  } catch (const std::runtime_error& e) {
+    // --ratios not given: fitted where the table constrains them, else held
+    if (ratiosOption->count() > 0) throw;
+    std::printf("demShear fit: %s: the ratios are held\n", e.what());
+    form = RatioForm::Held;
+    f = fitNormalStressRatios(data, c.normalStress, c.phiC, form, ratioStMax);
+  }
   const suspension::NormalStressRatios& q = f.ratios;
   std::printf("demShear fit: normal stress ratios (%s, %zu points with St <= %g): rms lambda2 %.4f, lambda3 %.4f\n",
               name(form), f.used.size(), ratioStMax, f.rms2, f.rms3);
@@ -225,13 +235,17 @@ int CurveCommand::execute() const {
   // per (phi, etaHat) of the table, the flow curve over its rates
   // (Figs. 2a, 2b, 3a); "# muK", mu(K) alone (Fig. 8); "# phi
   // gammaDotHat=X etaHat=Y", one per rate of the table, the law across
-  // phiC at that rate (Fig. 7 and eta_s against phi)
-  std::printf("phi,gammaDotHat,sigmaXYHat,PHat,etaHat,St,etaS,fluidShare,mu,K,absPhiMinusPhiC\n");
+  // phiC at that rate (Fig. 7 and eta_s against phi); "# ratios", the
+  // normal stress ratios lambda2, lambda3 over phi 0.40-0.70. Every row
+  // with a phi has the ratios at that phi.
+  std::printf("phi,gammaDotHat,sigmaXYHat,PHat,etaHat,St,etaS,fluidShare,mu,K,absPhiMinusPhiC,lambda2,lambda3\n");
+  auto ratios = [&](double phi) { return suspension::normalStressRatios(c.normalStress, c.phiC, phi); };
   auto row = [&](double phi, double g, double eta) {
     const auto s = suspension::evaluateNessSun(c, phi, g, eta);
-    std::printf("%g,%.6g,%.6g,%.6g,%g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", phi, g, s.sigmaHat, s.PHat, eta,
+    const suspension::RatiosAt r = ratios(phi);
+    std::printf("%g,%.6g,%.6g,%.6g,%g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", phi, g, s.sigmaHat, s.PHat, eta,
                 s.St, eta > 0 ? s.sigmaHat / (eta * g) : 0.0, s.fluidFraction(), s.mu, s.K,
-                std::fabs(phi - c.phiC));
+                std::fabs(phi - c.phiC), r.lambda2, r.lambda3);
   };
   std::set<std::pair<double, double>> rates;  // (gammaDotHat, etaHat)
   for (const FlowPoint& p : data) rates.insert({p.gammaDotHat, p.etaHat});
@@ -244,7 +258,7 @@ int CurveCommand::execute() const {
   std::printf("# muK\n");
   for (int k = 0; k <= 60; ++k) {  // mu(K) alone: K from 1e-4 to 10
     const double K = 1e-4 * std::pow(1e5, k / 60.0);
-    std::printf(",,,,,,,,%.6g,%.6g,\n", suspension::stressRatio(c.stressRatio, K).mu, K);
+    std::printf(",,,,,,,,%.6g,%.6g,,,\n", suspension::stressRatio(c.stressRatio, K).mu, K);
   }
   for (const auto& [g, eta] : rates) {  // across phiC at each rate
     std::printf("\n# phi gammaDotHat=%g etaHat=%g\n", g, eta);
@@ -252,6 +266,12 @@ int CurveCommand::execute() const {
       const double phi = c.phiC - 0.15 + 0.25 * k / 120.0;
       if (std::fabs(phi - c.phiC) > 1e-4) row(phi, g, eta);
     }
+  }
+  std::printf("\n# ratios\n");
+  for (int k = 0; k <= 120; ++k) {
+    const double phi = 0.40 + 0.30 * k / 120.0;
+    const suspension::RatiosAt r = ratios(phi);
+    std::printf("%g,,,,,,,,,,%.6g,%.6g,%.6g\n", phi, std::fabs(phi - c.phiC), r.lambda2, r.lambda3);
   }
   return 0;
 }

@@ -86,3 +86,33 @@ TEST(RadialDistribution, AnglesFoldIntoHalfACircle) {
   // the compressive axis of u = gammaDot y x is at 135 deg
   EXPECT_EQ(angleBin(-1.0, 1.0), 3 * kAngleBins / 4);
 }
+
+// The normal stress ratios of stress tensors given by hand: Morris &
+// Boulay's diag(1, 0.8, 0.5) times a compressive -P' that fluctuates (the
+// ratio stays exact, with no error), an isotropic stress (both 1), and the
+// sign convention (tension positive: a compressive stress has positive
+// ratios; N1 = sigma_xx - sigma_yy = -P'(1 - lambda2) < 0 here)
+TEST(NormalStressRatio, TensorsGivenByHand) {
+  std::vector<Mat3> mb, iso;
+  for (int i = 0; i < 100; ++i) {
+    const double p = 2.0 + std::sin(0.37 * i);  // fluctuating, always compressive
+    Mat3 m = Mat3::Zero();
+    m(0, 0) = -p, m(1, 1) = -0.8 * p, m(2, 2) = -0.5 * p, m(0, 1) = m(1, 0) = 0.3 * p;
+    mb.push_back(m);
+    iso.push_back(-p * Mat3::Identity());
+  }
+  EXPECT_NEAR(normalStressRatio(mb, 1).mean, 0.8, 1e-14);
+  EXPECT_NEAR(normalStressRatio(mb, 2).mean, 0.5, 1e-14);
+  EXPECT_NEAR(normalStressRatio(mb, 1).error, 0.0, 1e-14);
+  EXPECT_NEAR(normalStressRatio(iso, 1).mean, 1.0, 1e-14);
+  EXPECT_NEAR(normalStressRatio(iso, 2).mean, 1.0, 1e-14);
+  EXPECT_LT(mb[0](0, 0) - mb[0](1, 1), 0.0);  // N1 < 0 for lambda2 < 1
+  // uncorrelated noise on sigma_yy: the ratio of the means, with an error
+  std::vector<Mat3> noisy = mb;
+  for (std::size_t i = 0; i < noisy.size(); ++i) noisy[i](1, 1) += (i % 2 ? 0.1 : -0.1);
+  const MeanError r = normalStressRatio(noisy, 1);
+  double xx = 0, yy = 0;
+  for (const Mat3& m : noisy) xx += m(0, 0), yy += m(1, 1);
+  EXPECT_NEAR(r.mean, yy / xx, 1e-14);
+  EXPECT_GT(r.error, 0.0);
+}
