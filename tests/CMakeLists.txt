@@ -19,6 +19,7 @@ add_executable(migrationTests
   suspensionMigration/MigrationLawTest.cpp
   semiAnalytic/ChannelMigrationProfileTest.cpp
   semiAnalytic/PipeProfileTest.cpp
+  semiAnalytic/PipeMigrationProfileTest.cpp
   semiAnalytic/SlumpPredictionTest.cpp
   semiAnalytic/TaylorCouetteMigrationProfileTest.cpp)
 target_link_libraries(migrationTests PRIVATE rheology GTest::gtest_main)

@@ -371,6 +371,46 @@ class ChannelMigrationProfile {
   double P0_ = 0.0;
 };
 
+/// ln S(u) on [0, uEnd] from the ODE dy/du = f(u, y), y(0) = 0, by RK4 on
+/// kSteps steps, and its cubic Hermite interpolant with the ODE's slopes at
+/// the nodes: the radial balance of the particle stress of the
+/// axisymmetric migrations (u = ln r/r0), where the normal stress ratios
+/// vary with phi and so the exponent with the local state. The table is
+/// kept for the last key (the profile's unknowns) and rebuilt for another.
+class LogStressTable {
+ public:
+  static constexpr int kSteps = 64;
+
+  /// y(u) for the table built for key (build(key, ...) first)
+  double at(double u) const {
+    const double h = uEnd_ / kSteps;
+    const int k = std::min(kSteps - 1, std::max(0, int(u / h)));
+    const double t = (u - k * h) / h, t2 = t * t, t3 = t2 * t;
+    return (2 * t3 - 3 * t2 + 1) * y_[k] + (t3 - 2 * t2 + t) * h * slope_[k] + (-2 * t3 + 3 * t2) * y_[k + 1] +
+           (t3 - t2) * h * slope_[k + 1];
+  }
+  /// the table of dy/du = f(u, y) over [0, uEnd], unless built for key already
+  void build(const std::vector<double>& key, double uEnd, const std::function<double(double, double)>& f) {
+    if (key == key_ && uEnd == uEnd_) return;
+    const double h = uEnd / kSteps;
+    y_.assign(kSteps + 1, 0.0);
+    slope_.assign(kSteps + 1, 0.0);
+    for (int k = 0; k < kSteps; ++k) {
+      const double u = k * h, y = y_[k];
+      const double k1 = f(u, y), k2 = f(u + 0.5 * h, y + 0.5 * h * k1), k3 = f(u + 0.5 * h, y + 0.5 * h * k2),
+                   k4 = f(u + h, y + h * k3);
+      slope_[k] = k1;
+      y_[k + 1] = y + h * (k1 + 2 * k2 + 2 * k3 + k4) / 6.0;
+    }
+    slope_[kSteps] = f(uEnd, y_[kSteps]);
+    key_ = key, uEnd_ = uEnd;
+  }
+
+ private:
+  std::vector<double> y_, slope_, key_;
+  double uEnd_ = 0.0;
+};
+
 /// Steady shear-induced migration in the wide-gap Taylor-Couette cell of
 /// TaylorCouetteProfile (inner cylinder Ri at Omega, outer Ro at rest), by
 /// the suspension balance model. The particle stress Sigma_p = -(3P/(1 +
@@ -401,7 +441,6 @@ class TaylorCouetteMigrationProfile {
     tauI_ = solveIncreasing([this](double t) { return omegaInner(t); }, Omega, 1e-6 * s, 1e-6 * s,
                             "TaylorCouetteMigrationProfile: the inner rotation");
     Pi_ = innerPressure(tauI_);
-    table(Pi_);
   }
 
   /// S(Ri)/A_gg(phiC) [Pa]: P at the inner wall where the ratios are constant
@@ -418,44 +457,20 @@ class TaylorCouetteMigrationProfile {
   double velocity(double r) const { return r * omega(r); }  ///< azimuthal [m/s]
 
  private:
-  static constexpr int kSteps = 64;  ///< RK4 steps of ln S across the gap
-
   bool constantRatios() const { return law_.coefficients().normalStress.constant(); }
   double beta(double phi) const {
     const NessSunCoefficients& c = law_.coefficients();
     const double l2 = normalStressRatios(c.normalStress, c.phiC, phi).lambda2;
     return (1.0 - l2) / l2;
   }
-  // ln(S/S(Ri)) at u = ln(r/Ri), for the S(Ri) = shareC_ Pi of the last table
+  // ln(S/S(Ri)) at u = ln(r/Ri), S(Ri) = shareC_ Pi
   double lnS(double u, double tauI, double Pi) const {
     if (constantRatios()) return beta(0.0) * u;
-    table(Pi, tauI);
-    const double h = std::log(Ro_ / Ri_) / kSteps;
-    const int k = std::min(kSteps - 1, std::max(0, int(u / h)));
-    // cubic Hermite between the nodes, with the ODE's slopes there
-    const double t = (u - k * h) / h, t2 = t * t, t3 = t2 * t;
-    return (2 * t3 - 3 * t2 + 1) * lnS_[k] + (t3 - 2 * t2 + t) * h * slope_[k] + (-2 * t3 + 3 * t2) * lnS_[k + 1] +
-           (t3 - t2) * h * slope_[k + 1];
-  }
-  // the RK4 table of ln S for (Pi, tauI), kept for the last pair asked
-  void table(double Pi, double tauI = -1.0) const {
-    if (tauI < 0.0) tauI = tauI_;
-    if (constantRatios() || (Pi == tablePi_ && tauI == tableTau_)) return;
-    const double h = std::log(Ro_ / Ri_) / kSteps, S0 = shareC_ * Pi;
-    auto f = [&](double u, double y) {
-      return beta(gradientStressState(law_, tauI * std::exp(-2.0 * u), S0 * std::exp(y), phiDilute_).state.phi);
-    };
-    lnS_.assign(kSteps + 1, 0.0);
-    slope_.assign(kSteps + 1, 0.0);
-    for (int k = 0; k < kSteps; ++k) {
-      const double u = k * h, y = lnS_[k];
-      const double k1 = f(u, y), k2 = f(u + 0.5 * h, y + 0.5 * h * k1), k3 = f(u + 0.5 * h, y + 0.5 * h * k2),
-                   k4 = f(u + h, y + h * k3);
-      slope_[k] = k1;
-      lnS_[k + 1] = y + h * (k1 + 2 * k2 + 2 * k3 + k4) / 6.0;
-    }
-    slope_[kSteps] = f(kSteps * h, lnS_[kSteps]);
-    tablePi_ = Pi, tableTau_ = tauI;
+    const double S0 = shareC_ * Pi;
+    table_.build({tauI, Pi}, std::log(Ro_ / Ri_), [&](double v, double y) {
+      return beta(gradientStressState(law_, tauI * std::exp(-2.0 * v), S0 * std::exp(y), phiDilute_).state.phi);
+    });
+    return table_.at(u);
   }
   StressedState state(double r, double tauI, double Pi) const {
     const double u = std::log(r / Ri_);
@@ -498,8 +513,125 @@ class TaylorCouetteMigrationProfile {
   const NessSunLaw& law_;
   double phiMean_, Ri_, Ro_, phiDilute_, shareC_;
   double tauI_ = 0.0, Pi_ = 0.0;
-  mutable std::vector<double> lnS_, slope_;
-  mutable double tablePi_ = -1.0, tableTau_ = -1.0;
+  mutable LogStressTable table_;
+};
+
+/// Steady shear-induced migration in the pipe of PipeProfile (radius R,
+/// driven by the kinematic pressure gradient G), by the suspension balance
+/// model. Flow along z, gradient r, vorticity theta: with S = -Sigma_rr =
+/// A_gg P (A_gg = 3 lambda2/(1 + lambda2 + lambda3)) and Sigma_thetatheta =
+/// (lambda3/lambda2) Sigma_rr, the radial balance d Sigma_rr/dr + (Sigma_rr -
+/// Sigma_thetatheta)/r = 0 gives d ln S/d ln r = -(lambda2 - lambda3)/lambda2:
+/// S falls outwards as r^-(lambda2 - lambda3)/lambda2 where the ratios are
+/// constant (integrated by RK4 with the local state where they vary). The
+/// momentum balance gives tau = rho G r/2. At each r of the sheared zone the
+/// state is gradientStressState(tau, S); it ends inwards at the plug edge
+/// r_p, where tau = mu(0) P0 and phi -> phiC (P0 = S/A_gg(phiC) there).
+/// The plug is at rest, and a material at rest has no shear to orient its
+/// particle stress: it is isotropic there, P = S(r_p) (Sigma_rr continuous
+/// across the edge, P jumping by A_gg(phiC)), uniform to the axis, phi from
+/// P_QS(phi) = P. (The alternative, the creep shear's frame continued into
+/// the plug, makes S ~ r^-(lambda2 - lambda3)/lambda2 grow without bound at
+/// the axis; with P_QS ~ (phi - phiC)^(2/3) the plug's phi is phiC + O(1e-10)
+/// either way, so phi, U and the flow rate do not depend on the choice; P in
+/// the plug does.) P0 follows from the mean phi: over the cross-section's
+/// area (a periodic pipe: what it holds) or weighted by the flow
+/// (Mean::Delivered: what a pump delivers, the mix's phi).
+class PipeMigrationProfile {
+ public:
+  enum class Mean { Area, Delivered };
+
+  PipeMigrationProfile(const NessSunLaw& law, double phiMean, double G, double R, Mean mean = Mean::Area,
+                       double phiDilute = kDefaultPhiDilute)
+      : law_(law), G_(G), R_(R), phiDilute_(phiDilute), shareC_(gradientShare(law, law.coefficients().phiC)) {
+    if (!(phiMean > 0.0 && phiMean < 1.0)) throw std::invalid_argument("PipeMigrationProfile: phi in (0, 1)");
+    if (!(G > 0.0 && R > 0.0)) throw std::invalid_argument("PipeMigrationProfile: G and R must be > 0");
+    auto f = [&](double P0) { return mean == Mean::Area ? areaMean(P0) : deliveredMean(P0); };
+    P0_ = solveIncreasing(f, phiMean, 1e-3 * law.stressScale(), 1e-3 * law.stressScale(),
+                          "PipeMigrationProfile: the mean phi");
+  }
+
+  /// P at the plug edge (sheared side) [Pa]: P0 = S(r_p)/A_gg(phiC)
+  double edgePressure() const { return P0_; }
+  double plugRadius() const { return plugRadius(P0_); }  ///< r_p [m]
+  double wallShearStress() const { return 0.5 * law_.material().rho * G_ * R_; }  ///< [Pa]
+  double pressureGradient() const { return law_.material().rho * G_; }  ///< -dp/dx [Pa/m]
+  double solidFraction(double r) const { return state(std::fabs(r), P0_).state.phi; }
+  double pressure(double r) const { return state(std::fabs(r), P0_).P; }  ///< P(r) [Pa]
+  double shearRateAt(double r) const { return state(std::fabs(r), P0_).state.gHat / law_.timeScale(); }
+  /// U at r in [0, R] (no slip at the wall)
+  double velocity(double r) const {
+    return integrate([this](double s) { return shearRateAt(s); }, std::max(std::fabs(r), plugRadius()), R_);
+  }
+  /// Q = pi int_rp^R r^2 gammaDot dr [m^3/s]
+  double flowRate() const { return flowRate(P0_); }
+  /// the area mean of phi and the delivered (flow-weighted) one
+  double areaMeanSolidFraction() const { return areaMean(P0_); }
+  double deliveredSolidFraction() const { return deliveredMean(P0_); }
+
+ private:
+  static constexpr int kPanels = 64;
+
+  double tau(double r) const { return 0.5 * law_.material().rho * G_ * r; }
+  double plugRadius(double P0) const {
+    return std::min(R_, 2.0 * restStressRatio(law_) * P0 / (law_.material().rho * G_));
+  }
+  double gamma(double phi) const {  // (lambda2 - lambda3)/lambda2
+    const NessSunCoefficients& c = law_.coefficients();
+    const RatiosAt a = normalStressRatios(c.normalStress, c.phiC, phi);
+    return (a.lambda2 - a.lambda3) / a.lambda2;
+  }
+  // ln(S(r)/S(r_p)) in the sheared zone, u = ln(r/r_p)
+  double lnS(double u, double P0) const {
+    if (law_.coefficients().normalStress.constant()) return -gamma(0.0) * u;
+    const double rp = plugRadius(P0), Sp = shareC_ * P0;
+    table_.build({P0}, std::log(R_ / rp), [&](double v, double y) {
+      return -gamma(gradientStressState(law_, tau(rp * std::exp(v)), Sp * std::exp(y), phiDilute_).state.phi);
+    });
+    return table_.at(u);
+  }
+  StressedState state(double r, double P0) const {
+    const double rp = plugRadius(P0), Sp = shareC_ * P0;
+    if (r < rp) {  // at rest, isotropic: P = S(r_p)
+      StressedState s;
+      s.P = Sp;
+      s.state = migrationState(law_, tau(r), Sp, phiDilute_);
+      return s;
+    }
+    return gradientStressState(law_, tau(r), Sp * std::exp(lnS(std::log(r / rp), P0)), phiDilute_);
+  }
+  double flowRate(double P0) const {
+    const double rp = plugRadius(P0);
+    return M_PI * integrate([&](double r) { return r * r * state(r, P0).state.gHat; }, rp, R_, kPanels) /
+           law_.timeScale();
+  }
+  // (2/R^2) int_0^R phi r dr
+  double areaMean(double P0) const {
+    const double rp = plugRadius(P0);
+    const double plug = rp > 0.0 ? integrate([&](double r) { return r * state(r, P0).state.phi; }, 0.0, rp, 4) : 0.0;
+    return 2.0 * (plug + integrate([&](double r) { return r * state(r, P0).state.phi; }, rp, R_, kPanels)) /
+           (R_ * R_);
+  }
+  // int u phi r dr / int u r dr; by parts, int_0^R u phi r dr = int_rp^R
+  // gammaDot(s) M(s) ds with M(s) = int_0^s phi r dr (cumulative over the
+  // panels), and int_0^R u r dr = Q/(2 pi)
+  double deliveredMean(double P0) const {
+    const double rp = plugRadius(P0), h = (R_ - rp) / kPanels;
+    if (!(rp < R_)) return areaMean(P0);  // no flow: what the pipe holds (the limit)
+    auto phiR = [&](double r) { return r * state(r, P0).state.phi; };
+    double M = rp > 0.0 ? integrate(phiR, 0.0, rp, 4) : 0.0, sum = 0.0;
+    for (int k = 0; k < kPanels; ++k) {
+      const double a = rp + k * h;
+      sum += integrate([&](double s) { return state(s, P0).state.gHat * (M + integrate(phiR, a, s, 1)); }, a, a + h, 1);
+      M += integrate(phiR, a, a + h, 1);
+    }
+    return sum / law_.timeScale() / (flowRate(P0) / (2.0 * M_PI));
+  }
+
+  const NessSunLaw& law_;
+  double G_, R_, phiDilute_, shareC_;
+  double P0_ = 0.0;
+  mutable LogStressTable table_;
 };
 
 /// The shape at rest of a yield-stress material (yield stress tau_y, density

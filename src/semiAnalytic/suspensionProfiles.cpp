@@ -15,6 +15,13 @@
 //       (axisymmetric pipe along x: the profile and the flow rate)
 //   suspensionProfiles pipeCurve --coeffs C --phi 0.6 --R 5e-3 --G 30 46 80 [--csv out.csv]
 //       (the pump curve: dp/dx = rho G against Q)
+//   suspensionProfiles pipeMigration --coeffs C --phi 0.5 --G 1 --R 5e-3 [--delivered]
+//       [--foam-y C --foam-u U --foam-phi PHI --csv out.csv --tol-u 0.01 --tol-phi 0.01]
+//       (the steady migration state of the pipe; --phi the area mean, or the
+//       delivered, flow-weighted one)
+//   suspensionProfiles pipeMigrationCurve --coeffs C --phi 0.5 --R 5e-3 --G 0.1 1 10 [--csv out.csv]
+//       (the pump curve with the developed wall layer at the delivered phi,
+//       beside the uniform-phi curve)
 //   suspensionProfiles slump --coeffs C --phi 0.6 --R0 0.025 --H0 0.05
 //       [--foam-c C --foam-alpha A --csv shape.csv --regime spread --tol 0.05]
 //       (a cylinder released on a plate, axis along y: the shapes at rest of
@@ -282,6 +289,18 @@ void describe(const NessSunLaw& law, double phi, double gammaDot, const char* wh
               where, gammaDot, s.gammaDotHat, s.St, name(s.regime), s.fluidFraction());
 }
 
+/// The wall layer's thickness R - r*, phi(r*) = phi: where the material is
+/// leaner than what the pipe delivers (phi falls outwards in the sheared zone)
+double wallLayer(const suspension::PipeMigrationProfile& p, double phi, double R) {
+  if (!(p.solidFraction(R) < phi)) return 0.0;
+  double lo = p.plugRadius(), hi = R;
+  for (int it = 0; it < 100 && hi - lo > 1e-12 * R; ++it) {
+    const double m = 0.5 * (lo + hi);
+    (p.solidFraction(m) < phi ? hi : lo) = m;
+  }
+  return R - 0.5 * (lo + hi);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -374,6 +393,28 @@ int main(int argc, char** argv) {
   tm->add_option("--tol-phi", tolPhi, "fail above this relative L2 solid fraction error");
   tm->add_option("--phi-dilute", phiDilute, phiDiluteHelp)->check(CLI::Range(0.0, 1.0))->capture_default_str();
 
+  bool delivered = false;
+  CLI::App* pm = app.add_subcommand("pipeMigration",
+                                    "steady shear-induced migration in the pipe (suspension balance model): the wall layer");
+  common(pm);
+  pm->add_option("--G", G, "kinematic pressure gradient [m/s^2]")->required()->check(CLI::PositiveNumber);
+  pm->add_option("--R", R, "pipe radius [m]")->required()->check(CLI::PositiveNumber);
+  pm->add_flag("--delivered", delivered,
+               "--phi is the delivered (flow-weighted) solid fraction, as a pump delivers it; default: the area mean, "
+               "what a periodic pipe holds");
+  pm->add_option("--foam-phi", foamPhi, "OpenFOAM solid fraction (foamDictionary -value of the phi field)");
+  pm->add_option("--tol-phi", tolPhi, "fail above this relative L2 solid fraction error");
+  pm->add_option("--phi-dilute", phiDilute, phiDiluteHelp)->check(CLI::Range(0.0, 1.0))->capture_default_str();
+
+  CLI::App* pmc = app.add_subcommand("pipeMigrationCurve",
+                                     "the pump curve with the developed wall layer: Delta p/L against Q at the delivered "
+                                     "--phi, beside the uniform-phi curve, one row per G");
+  material(pmc);
+  pmc->add_option("--R", R, "pipe radius [m]")->required()->check(CLI::PositiveNumber);
+  pmc->add_option("--G", Gs, "kinematic pressure gradients [m/s^2]")->required()->check(CLI::PositiveNumber);
+  pmc->add_option("--csv", curveCsv, "write the rows (G, dpdx, Q, Q uniform, the uniform pressure gradient at Q, the layer)");
+  pmc->add_option("--phi-dilute", phiDilute, phiDiluteHelp)->check(CLI::Range(0.0, 1.0))->capture_default_str();
+
   double R0 = 0.0, H0 = 0.0, gravity = 9.81, tolShape = -1.0, tolVolume = -1.0;
   std::string foamC, foamAlpha, shapeCsv, regime = "spread";
   CLI::App* sl = app.add_subcommand("slump", "a cylinder released on a plate (axis along y): its shape at rest, spread and slump regimes");
@@ -463,6 +504,44 @@ int main(int argc, char** argv) {
       describe(law, p.solidFraction(0.0), p.shearRateAt(h), "at the wall");
       return compareMigration(cmp, foamPhi, tolPhi, "y", [&](double y) { return p.solidFraction(y); },
                               [&](double y) { return p.velocity(y); });
+    }
+    if (pm->parsed()) {
+      using Mean = PipeMigrationProfile::Mean;
+      const PipeMigrationProfile p(law, phi, G, R, delivered ? Mean::Delivered : Mean::Area, phiDilute);
+      std::printf("pipeMigration: %s phi %.4g (area mean %.5f, delivered %.5f), dp/dx %.6g Pa/m, flow rate %.6g m3/s, "
+                  "plug radius %.4g m (%.1f%% of R)\n",
+                  delivered ? "delivered" : "mean", phi, p.areaMeanSolidFraction(), p.deliveredSolidFraction(),
+                  p.pressureGradient(), p.flowRate(), p.plugRadius(), 100.0 * p.plugRadius() / R);
+      std::printf("  phi: axis %.5f, wall %.5f (phiC %.4g); P at the plug edge %.6g Pa, at the wall %.6g Pa; "
+                  "wall layer (phi below %.4g) %.4g m thick\n",
+                  p.solidFraction(0.0), p.solidFraction(R), law.coefficients().phiC, p.edgePressure(), p.pressure(R),
+                  phi, wallLayer(p, phi, R));
+      describe(law, p.solidFraction(R), p.shearRateAt(R), "at the wall");
+      cmp.axial = true;
+      return compareMigration(cmp, foamPhi, tolPhi, "r", [&](double r) { return p.solidFraction(r); },
+                              [&](double r) { return p.velocity(r); });
+    }
+    if (pmc->parsed()) {
+      Csv csv("G,dpdx,Q,Quniform,GuniformAtQ,pressureRatio,phiWall,layer,rPlug,phiAreaMean");
+      std::printf("pipeMigrationCurve: delivered phi %.4g, R %.4g m: the developed wall layer against uniform phi\n"
+                  "%10s %12s %12s %12s %10s %9s %10s %8s %9s\n",
+                  phi, R, "G [m/s2]", "dp/dx[Pa/m]", "Q [m3/s]", "Q uniform", "dp ratio", "phi wall", "layer [m]",
+                  "rPlug/R", "phi held");
+      for (double g : Gs) {
+        const PipeMigrationProfile p(law, phi, g, R, PipeMigrationProfile::Mean::Delivered, phiDilute);
+        const double Q = p.flowRate(), Qu = PipeProfile(law, phi, g, R).flowRate();
+        // the uniform suspension's pressure gradient for the same flow rate
+        const double Gu = solveIncreasing([&](double x) { return PipeProfile(law, phi, x, R).flowRate(); }, Q, g, g,
+                                          "pipeMigrationCurve: the uniform pressure gradient");
+        const double layer = wallLayer(p, phi, R);
+        csv.row({g, p.pressureGradient(), Q, Qu, Gu, g / Gu, p.solidFraction(R), layer, p.plugRadius(),
+                 p.areaMeanSolidFraction()});
+        std::printf("%10.4g %12.6g %12.6g %12.6g %10.4f %9.5f %10.4g %8.4f %9.5f\n", g, p.pressureGradient(), Q, Qu,
+                    g / Gu, p.solidFraction(R), layer, p.plugRadius() / R, p.areaMeanSolidFraction());
+      }
+      std::printf("dp ratio: the pressure drop with the layer over the uniform suspension's at the same flow rate\n");
+      csv.write(curveCsv);
+      return 0;
     }
     if (tm->parsed()) {
       // the profile refuses Ro <= Ri, naming them

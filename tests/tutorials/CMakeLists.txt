@@ -93,6 +93,11 @@ add_test(NAME tutorials.TaylorCouetteMigration.parallel COMMAND ${run} TaylorCou
 # to 0.382)
 add_test(NAME tutorials.TaylorCouetteMigration.calibrated COMMAND ${run} TaylorCouetteMigration phi55 -lambdas calibrated -cells 40 -iterations 6000 -tol-phi 3e-3 -tol-u 5e-3 -tol-mass 1e-10)
 
+# Migration in the pipe, against the semi-analytic steady state with its
+# plug at phiC (40 cells, 3000 iterations of 2 s: measured phi 1.9e-3, U
+# 1.1e-3 at mean 0.45; tutorials/pipeMigration's table)
+add_test(NAME tutorials.pipeMigration.phi45 COMMAND ${run} pipeMigration phi45 -cells 40 -iterations 3000 -tol-phi 3e-3 -tol-u 3e-3 -tol-mass 1e-10)
+
 # The decomposed runs take two cores each: ctest -j2 runs them alone, not
 # beside another (two mpirun jobs on two cores poll each other to a crawl)
 set_tests_properties(tutorials.channel.parallel tutorials.channel.plugUsualRelaxationParallel tutorials.channelMigration.parallel tutorials.pipe.parallel
