@@ -299,20 +299,26 @@ struct StressedState {
 /// particle stress -Sigma_gg = A_gg(phi) P is Sigma: P = Sigma/A_gg where
 /// the ratios are constant, else the fixed point P = Sigma/A_gg(phi(P))
 /// (A_gg varies slowly with phi: d ln A_gg/d phi ~ 0.2 for demShear's
-/// ratios, against d ln P/d phi ~ 20-50), to a relative 1e-15
+/// ratios, against d ln P/d phi ~ 20-50), to a relative 1e-15, or where that
+/// does not settle in 30 iterations a bracketing solve of A_gg(phi(P)) P = Sigma
 inline StressedState gradientStressState(const NessSunLaw& law, double tau, double Sigma, double phiDilute) {
   StressedState s;
   s.P = Sigma / gradientShare(law, law.coefficients().phiC);
   s.state = migrationState(law, tau, s.P, phiDilute);
   if (law.coefficients().normalStress.constant()) return s;
-  for (int it = 0; it < 100; ++it) {
+  for (int it = 0; it < 30; ++it) {
     const double next = Sigma / gradientShare(law, s.state.phi);
     const bool done = std::fabs(next - s.P) <= 1e-15 * s.P;
     s.P = next;
     s.state = migrationState(law, tau, s.P, phiDilute);
     if (done) return s;
   }
-  throw std::runtime_error("gradientStressState: P = Sigma/A_gg(phi(P)) does not settle (the ratios vary too fast with phi)");
+  // slow or cycling (near the ratios' kink at phiC, where phi moves fast
+  // with P): A_gg(phi(P)) P increases with P, so bracket and solve
+  s.P = solveIncreasing([&](double P) { return gradientShare(law, migrationState(law, tau, P, phiDilute).phi) * P; },
+                        Sigma, s.P, s.P, "gradientStressState: A_gg(phi(P)) P = Sigma");
+  s.state = migrationState(law, tau, s.P, phiDilute);
+  return s;
 }
 
 /// Steady shear-induced migration in the plane channel of ChannelProfile,
