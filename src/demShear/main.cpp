@@ -47,6 +47,8 @@ int main(int argc, char** argv) {
   CLI::App* verify = verifyCmd.add(app);
   CurveCommand curveCmd;
   CLI::App* curve = curveCmd.add(app);
+  CoeffsCommand coeffsCmd;
+  CLI::App* coeffs = coeffsCmd.add(app);
 
   std::vector<std::string> microRuns;
   std::string microCsv;
@@ -64,6 +66,7 @@ int main(int argc, char** argv) {
     if (fit->parsed()) return fitCmd.execute();
     if (verify->parsed()) return verifyCmd.execute();
     if (curve->parsed()) return curveCmd.execute();
+    if (coeffs->parsed()) return coeffsCmd.execute();
     if (micro->parsed()) {
       microstructureTable(microRuns, microCsv);
       if (!microCsv.empty()) std::printf("%s\n", microCsv.c_str());

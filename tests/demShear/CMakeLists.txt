@@ -74,6 +74,12 @@ add_test(NAME demShear.badInput.fitRatiosWithoutColumns
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "twoRows.csv has no lambda2, lambda3 values .*--ratios linear needs them" ${ds} fit --table ${in}/twoRows.csv --ratios linear)
 add_test(NAME demShear.badInput.fitRatiosInertialOnly
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "0 point\\(s\\) of the table have lambda2, lambda3 and St <= 0.01" ${ds} fit --table ${in}/ratioLines.csv --ratios constant --ratio-st-max 0.01)
+# demShear coeffs: the file's values by the strict reader, Table I's for
+# the keys it leaves out (phiC058.coeffs sets phiC 0.58 only)
+add_test(NAME demShear.coeffs.getsTheFilesValues
+         COMMAND sh -c "test \"$($0 coeffs --coeffs $1 --get phiC,alphaK,mu0 | tr '\\n' ' ')\" = '0.58 0.3 0.38 '" ${ds} ${in}/phiC058.coeffs)
+add_test(NAME demShear.badInput.coeffsUnknownKey
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "unknown coefficient phiMax" ${ds} coeffs --coeffs ${in}/phiC058.coeffs --get phiMax)
 add_test(NAME demShear.badInput.fitDuplicateRow
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "duplicateRow.csv:4: the state point phi=0.5.* is already on line 2" ${ds} fit --table ${in}/duplicateRow.csv --fit alphaHardF)
 add_test(NAME demShear.badInput.verifyCommentsOnlyCoefficients

@@ -213,6 +213,39 @@ double VerifyCommand::verifyRatios(const std::vector<FlowPoint>& data, const sus
   return worst;
 }
 
+CLI::App* CoeffsCommand::add(CLI::App& app) {
+  CLI::App* c = app.add_subcommand("coeffs", "every coefficient of a coefficients file, with Table I's where it sets none");
+  c->add_option("--coeffs", coeffFile, "coefficient file (demShear fit output); without it, Table I")
+      ->check(CLI::ExistingFile);
+  c->add_option("--get", keys, "comma-separated keys: print only their values, one per line");
+  return c;
+}
+
+int CoeffsCommand::execute() const {
+  std::vector<std::string> defaulted;
+  const suspension::NessSunCoefficients c =
+      coeffFile.empty() ? suspension::NessSunCoefficients{} : readCoefficients(coeffFile, &defaulted);
+  if (!keys.empty()) {
+    std::stringstream ss(keys);
+    for (std::string k; std::getline(ss, k, ',');) {
+      if (k.empty()) continue;
+      if (k == "stressRatioLaw") {
+        std::printf("%s\n", suspension::name(c.stressRatio.law));
+        continue;
+      }
+      suspension::NessSunCoefficients copy = c;  // coefficientRef names an unknown key
+      std::printf("%.15g\n", coefficientRef(copy, k));
+    }
+    return 0;
+  }
+  const std::set<std::string> isDefault(defaulted.begin(), defaulted.end());
+  for (const suspension::CoefficientSpec& k : suspension::nessSunSchema())
+    std::printf("%-18s %-16.15g %s\n", k.key, k.get(c),
+                coeffFile.empty() || isDefault.count(k.key) ? "(Table I)" : coeffFile.c_str());
+  std::printf("%-18s %-16s\n", "stressRatioLaw", suspension::name(c.stressRatio.law));
+  return 0;
+}
+
 CLI::App* CurveCommand::add(CLI::App& app) {
   CLI::App* curve = app.add_subcommand("curve", "the law's flow curves at the table's (phi, etaHat), as CSV blocks for plotting");
   curve->add_option("--coeffs", coeffFile, "coefficient file; without it, Table I")->check(CLI::ExistingFile);

@@ -42,6 +42,17 @@ struct VerifyCommand {
   double verifyRatios(const std::vector<FlowPoint>& data, const suspension::NessSunCoefficients& c) const;
 };
 
+/// `coeffs`: what a coefficients file sets, every coefficient with its
+/// value (the file's, or Table I's where it leaves one out) and where it
+/// came from; --get KEY[,KEY...] prints only those values, one per line
+/// (for scripts: the file read by the one strict reader)
+struct CoeffsCommand {
+  std::string coeffFile, keys;
+
+  CLI::App* add(CLI::App& app);
+  int execute() const;
+};
+
 struct CurveCommand {
   std::string coeffFile, table;
 
