@@ -11,6 +11,7 @@ add_library(demShearCore STATIC
   calibration/Sweep.cpp
   calibration/Fit.cpp
   calibration/RatioFit.cpp
+  calibration/RheometerData.cpp
   commands/Bench.cpp
   commands/Microstructure.cpp
   physics/ForceField.cpp

@@ -8,7 +8,7 @@ add_executable(demShearTests
   analysis/StressTest.cpp analysis/CorrelationTest.cpp analysis/MicrostructureTest.cpp
   io/CoefficientsFileTest.cpp io/ConfigTest.cpp io/FilesTest.cpp
   SimulationTest.cpp calibration/SweepTest.cpp calibration/FitTest.cpp
-  calibration/RatioFitTest.cpp)
+  calibration/RatioFitTest.cpp calibration/RheometerDataTest.cpp)
 target_include_directories(demShearTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(demShearTests PRIVATE SVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(demShearTests PRIVATE demShearCore GTest::gtest_main)
@@ -80,6 +80,14 @@ add_test(NAME demShear.coeffs.getsTheFilesValues
          COMMAND sh -c "test \"$($0 coeffs --coeffs $1 --get phiC,alphaK,mu0 | tr '\\n' ' ')\" = '0.58 0.3 0.38 '" ${ds} ${in}/phiC058.coeffs)
 add_test(NAME demShear.badInput.coeffsUnknownKey
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "unknown coefficient phiMax" ${ds} coeffs --coeffs ${in}/phiC058.coeffs --get phiMax)
+# fit and verify on dimensional (rheometer) data: fitted back, written,
+# verified; a table and data at once refused
+add_test(NAME demShear.fit.rheometerRoundTrip
+         COMMAND sh -c "d=$(mktemp -d) && $0 fit --data $1 --fit alphaHardF,phiC --output $d/c > $d/fit.txt && grep -q 'etaFluid 0.001 Pa s' $d/c && $0 verify --coeffs $d/c --data $1 --tolerance 0.1; s=$?; rm -rf $d; exit $s" ${ds} ${in}/rheometerKnown.csv)
+add_test(NAME demShear.badInput.fitTableAndData
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "--table excludes --data" ${ds} fit --table ${in}/twoRows.csv --data ${in}/rheometerKnown.csv --fit phiC)
+add_test(NAME demShear.badInput.fitDegenerate
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "alphaQS: sigma and P at these state points do not depend on it" ${ds} fit --data ${in}/rheometerKnown.csv --fit alphaHardF,alphaQS)
 add_test(NAME demShear.badInput.fitDuplicateRow
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "duplicateRow.csv:4: the state point phi=0.5.* is already on line 2" ${ds} fit --table ${in}/duplicateRow.csv --fit alphaHardF)
 add_test(NAME demShear.badInput.verifyCommentsOnlyCoefficients

@@ -131,23 +131,71 @@ Eigen::VectorXd residuals(const std::vector<FlowPoint>& d, const NessSunCoeffici
     } else {
       r[per * k] = logRatio(s.sigmaHat, d[k].sigma);
     }
-    r[per * k + per - 1] = logRatio(s.PHat, d[k].P);
+    // no P measured (rheometer data): no residual
+    r[per * k + per - 1] = std::isnan(d[k].P) ? 0.0 : logRatio(s.PHat, d[k].P);
   }
   return r;
 }
 
+// what data would constrain a coefficient the data do not
+std::string constrainedBy(const std::string& key) {
+  if (key.rfind("alphaHard", 0) == 0 || key.rfind("betaHard", 0) == 0)
+    return "flow below phiC (the hard branch), at two or more phi for an exponent";
+  if (key == "alphaQS" || key == "betaQS") return "states above phiC at low rates (the quasistatic branch)";
+  if (key.rfind("alphaSoft", 0) == 0 || key.rfind("betaSoft", 0) == 0)
+    return "rates where the particles' softness shows (gammaDotHat above about 1e-2)";
+  if (key == "phiC") return "phi on both sides of phiC, or the divergence below it at several phi";
+  return "the particle pressure P (or a normal stress) beside sigma, over a range of K = I_V + alphaK I_I^2";
+}
+
 }  // namespace
+
+void refuseDegenerate(const Eigen::MatrixXd& J, const std::vector<std::string>& names) {
+  // J^T J scaled to unit diagonal: a zero column, or a pair whose
+  // correlation is within 1e-4 of 1, cannot be fitted from these data
+  const Eigen::MatrixXd N = J.transpose() * J;
+  const std::size_t np = names.size();
+  std::string why;
+  std::vector<double> norm(np);
+  for (std::size_t k = 0; k < np; ++k) {
+    norm[k] = std::sqrt(N(k, k));
+    if (!(norm[k] > 1e-12 * std::sqrt(double(J.rows()))))
+      why += "\n  " + names[k] + ": sigma and P at these state points do not depend on it; data that would: " +
+             constrainedBy(names[k]);
+  }
+  if (why.empty() && np > 1) {
+    Eigen::MatrixXd C(np, np);
+    for (std::size_t a = 0; a < np; ++a)
+      for (std::size_t b = 0; b < np; ++b) C(a, b) = N(a, b) / (norm[a] * norm[b]);
+    const Eigen::MatrixXd inv = C.ldlt().solve(Eigen::MatrixXd::Identity(np, np));
+    for (std::size_t a = 0; a < np; ++a)
+      for (std::size_t b = a + 1; b < np; ++b) {
+        const double corr = -inv(a, b) / std::sqrt(inv(a, a) * inv(b, b));
+        if (!std::isfinite(corr) || std::fabs(corr) > 1.0 - 1e-4) {
+          std::ostringstream s;
+          s << "\n  " << names[a] << " and " << names[b] << ": correlation " << corr
+            << " (the data move them together); hold one, or add data that separate them: " << constrainedBy(names[a])
+            << "; " << constrainedBy(names[b]);
+          why += s.str();
+        }
+      }
+  }
+  if (!why.empty()) throw std::runtime_error("the data cannot constrain what --fit asks for:" + why);
+}
 
 FitResult fitLaw(const std::vector<FlowPoint>& data, const NessSunCoefficients& start,
                  const std::vector<std::string>& names, int maxIterations, Residuals kind) {
   if (names.empty()) throw std::runtime_error("nothing to fit: give --fit with at least one coefficient");
   for (const FlowPoint& p : data)
-    if (!(p.sigma > 0 && p.P > 0) || (kind == Residuals::Split && !(p.sigmaContact > 0 && p.sigmaFluid > 0)))
+    if (!(p.sigma > 0 && (std::isnan(p.P) || p.P > 0)) ||
+        (kind == Residuals::Split && !(p.sigmaContact > 0 && p.sigmaFluid > 0)))
       throw std::runtime_error("flow curve has a stress or pressure that is not > 0 (NaN or non-positive) at phi " +
                                std::to_string(p.phi) + ", gammaDotHat " + std::to_string(p.gammaDotHat) +
                                ": a log residual needs positive values");
   const int per = kind == Residuals::Split ? 3 : 2;
-  const std::size_t m = std::size_t(per) * data.size(), np = names.size();
+  std::size_t m = std::size_t(per) * data.size();
+  for (const FlowPoint& p : data) m -= std::isnan(p.P) ? 1 : 0;  // the residuals that exist
+  const std::size_t np = names.size();
   if (m <= np) throw std::runtime_error("fewer data than coefficients to fit");
 
   for (std::size_t a = 0; a < np; ++a)
@@ -251,6 +299,7 @@ FitResult fitLaw(const std::vector<FlowPoint>& data, const NessSunCoefficients& 
   res.coeffs = apply(x);
   res.names = names;
   const Eigen::MatrixXd J = jacobian(x, r);
+  refuseDegenerate(J, names);
   const double s2 = cost / double(m - np);
   const Eigen::MatrixXd cov = (J.transpose() * J).ldlt().solve(Eigen::MatrixXd::Identity(np, np)) * s2;
   for (std::size_t k = 0; k < np; ++k) {
@@ -261,7 +310,7 @@ FitResult fitLaw(const std::vector<FlowPoint>& data, const NessSunCoefficients& 
   }
   for (std::size_t k = 0; k < data.size(); ++k) {
     res.residualSigma.push_back(r[per * k]);  // (Split: the contact part)
-    res.residualP.push_back(r[per * k + per - 1]);
+    res.residualP.push_back(std::isnan(data[k].P) ? NAN : r[per * k + per - 1]);
   }
   res.rms = std::sqrt(cost / double(m));
   return res;

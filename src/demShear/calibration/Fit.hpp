@@ -26,7 +26,7 @@ namespace demShear {
 /// One row of a flow-curve table (dimensionless, demShear's units)
 struct FlowPoint {
   double phi, gammaDotHat, etaHat;
-  double sigma, sigmaErr, P, PErr;
+  double sigma, sigmaErr, P, PErr;  ///< P NaN: not measured (rheometer data)
   double fluidShare;  ///< sigma_fluid/sigma of the DEM
   double sigmaContact = 0.0, sigmaFluid = 0.0;  ///< the DEM's parts of sigma
   /// the normal stress ratios and their errors (NaN: the table has no
@@ -57,6 +57,12 @@ struct FitResult {
   int iterations = 0;
   bool converged = false;
 };
+
+/// Refuse a fit the data cannot constrain (J the Jacobian of the residuals
+/// by the fitted variables): a coefficient the data do not depend on, or a
+/// pair the data move together (correlation within 1e-4 of 1); the message
+/// names them and the data that would
+void refuseDegenerate(const Eigen::MatrixXd& J, const std::vector<std::string>& names);
 
 FitResult fitLaw(const std::vector<FlowPoint>& data, const suspension::NessSunCoefficients& start,
                  const std::vector<std::string>& names, int maxIterations = 200,

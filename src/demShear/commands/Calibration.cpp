@@ -16,9 +16,39 @@
 
 namespace demShear {
 
+void DataSource::add(CLI::App* app, const char* tableHelp) {
+  CLI::Option* t = app->add_option("--table", table, tableHelp)->check(CLI::ExistingFile);
+  CLI::Option* d = app->add_option("--data", data,
+                                   "dimensional flow curves instead (a rheometer's): CSV columns phi, gammaDot [1/s], "
+                                   "sigma [Pa], optional P [Pa], sigma_err, P_err; the material as '# d 1e-4' lines "
+                                   "or the flags below")
+                       ->check(CLI::ExistingFile);
+  t->excludes(d);
+  app->add_option("--d", material.d, "--data: particle diameter [m]")->check(CLI::PositiveNumber);
+  app->add_option("--rho", material.rho, "--data: particle and fluid density [kg/m3]")->check(CLI::PositiveNumber);
+  app->add_option("--kn", material.kn, "--data: contact stiffness [N/m] (only the soft and quasistatic regimes feel it)")
+      ->check(CLI::PositiveNumber);
+  app->add_option("--eta-fluid", material.etaF, "--data: fluid viscosity [Pa s]")->check(CLI::PositiveNumber);
+}
+
+std::vector<FlowPoint> DataSource::read(bool onePerPoint, std::string& describe) const {
+  if (table.empty() && data.empty()) throw ConfigError("give the data: --table (a demShear flow curve) or --data (dimensional)");
+  if (!table.empty()) {
+    describe = table;
+    return readFlowCurve(table, onePerPoint);
+  }
+  suspension::SuspensionMaterial m;
+  std::vector<FlowPoint> rows = readRheometerData(data, material, m);
+  std::ostringstream s;
+  s << data << " (d " << m.d << " m, rho " << m.rho << " kg/m3, kn " << m.kn << " N/m, etaFluid " << m.etaF
+    << " Pa s: the case's NessSunCoeffs must give the same d, rho, kn and nuFluid " << m.etaF / m.rho << " m2/s)";
+  describe = s.str();
+  return rows;
+}
+
 CLI::App* FitCommand::add(CLI::App& app) {
   CLI::App* fit = app.add_subcommand("fit", "least-squares fit of chosen law coefficients to a flow-curve table");
-  fit->add_option("--table", table, "flowcurve.csv of demShear sweep")->required()->check(CLI::ExistingFile);
+  source.add(fit, "flowcurve.csv of demShear sweep");
   fit->add_option("--fit", fitList,
                   "comma-separated coefficients of the law to vary, e.g. alphaHardC,alphaHardF,phiC; without it the "
                   "law is held (--start's) and only the normal stress ratios are fitted");
@@ -45,11 +75,13 @@ RatioFitResult FitCommand::fitRatios(const std::vector<FlowPoint>& data,
   bool hasColumns = false;
   for (const FlowPoint& p : data) hasColumns = hasColumns || std::isfinite(p.lambda2);
   if (!hasColumns && form != RatioForm::Held) {
+    const std::string& table = source.table.empty() ? source.data : source.table;
     if (ratiosOption->count() > 0)
       throw ConfigError(table + " has no lambda2, lambda3 values (a table of a demShear before the normal stress "
                         "ratios, or dry runs only): --ratios " + ratios + " needs them; --ratios held keeps the "
                         "start's");
-    std::printf("demShear fit: %s has no lambda2, lambda3 columns: the normal stress ratios are held\n", table.c_str());
+    std::printf("demShear fit: %s has no lambda2, lambda3 columns: the normal stress ratios are held\n",
+                table.c_str());
     form = RatioForm::Held;
   }
   RatioFitResult f;
@@ -113,7 +145,8 @@ FitResult FitCommand::fitTheLaw(const std::vector<FlowPoint>& data, const suspen
 }
 
 int FitCommand::execute() const {
-  const std::vector<FlowPoint> data = readFlowCurve(table, true);
+  std::string described;
+  const std::vector<FlowPoint> data = source.read(true, described);
   std::vector<std::string> names;
   std::stringstream ss(fitList);
   for (std::string n; std::getline(ss, n, ',');)
@@ -136,7 +169,7 @@ int FitCommand::execute() const {
     notes["lambdaPhiMin"] = "the lowest phi of the ratios' points (held below it)";
   if (out.normalStress.lambdaPhiMax != none.lambdaPhiMax && !ratioFit.errors.empty())
     notes["lambdaPhiMax"] = "the highest phi of the ratios' points (held above it)";
-  writeCoefficients(outFile, out, fitted, "fitted by demShear fit to " + table, notes);
+  writeCoefficients(outFile, out, fitted, "fitted by demShear fit to " + described, notes);
   std::printf("%s\n%s.json\n", outFile.c_str(), outFile.c_str());
   return r.converged ? 0 : 1;
 }
@@ -145,7 +178,7 @@ CLI::App* VerifyCommand::add(CLI::App& app) {
   CLI::App* verify = app.add_subcommand("verify", "compare a coefficient file with a flow-curve table; exit 1 above tolerance");
   verify->add_option("--coeffs", coeffFile, "coefficient file (demShear fit output); without it, Table I")
       ->check(CLI::ExistingFile);
-  verify->add_option("--table", table, "flowcurve.csv")->required()->check(CLI::ExistingFile);
+  source.add(verify, "flowcurve.csv");
   verify->add_option("--tolerance", tolerance,
                      "largest allowed |model/DEM - 1| of sigma and P, and of the ratios lambda2, lambda3")
       ->capture_default_str();
@@ -159,7 +192,8 @@ CLI::App* VerifyCommand::add(CLI::App& app) {
 int VerifyCommand::execute() const {
   if (!(tolerance >= 0.0) || !std::isfinite(tolerance))
     throw ConfigError("--tolerance must be a finite number >= 0, got " + std::to_string(tolerance));
-  const std::vector<FlowPoint> data = readFlowCurve(table);
+  std::string described;
+  const std::vector<FlowPoint> data = source.read(false, described);
   std::vector<std::string> defaulted;
   const suspension::NessSunCoefficients c = coeffFile.empty() ? suspension::NessSunCoefficients{}
                                                               : readCoefficients(coeffFile, &defaulted);
@@ -176,7 +210,7 @@ int VerifyCommand::execute() const {
   for (const FlowPoint& p : data) {
     const auto s = suspension::evaluateNessSun(c, p.phi, p.gammaDotHat, p.etaHat);
     const double es = s.sigmaHat / p.sigma - 1.0, ep = s.PHat / p.P - 1.0;
-    const double e = std::max(std::fabs(es), std::fabs(ep));
+    const double e = std::isnan(ep) ? std::fabs(es) : std::max(std::fabs(es), std::fabs(ep));  // no P: sigma
     worst = std::max(worst, e);
     double& r = byRegime[suspension::name(s.regime)];
     r = std::max(r, e);

@@ -12,11 +12,23 @@
 #include <vector>
 
 #include "calibration/RatioFit.hpp"
+#include "calibration/RheometerData.hpp"
 
 namespace demShear {
 
+/// The data of fit and verify: a DEM flow-curve table (--table) or
+/// dimensional rheometer data with its material (--data, RheometerData.hpp)
+struct DataSource {
+  std::string table, data;
+  DataMaterial material;
+  void add(CLI::App* app, const char* tableHelp);
+  /// the rows, and for --data the material they were made dimensionless with
+  std::vector<FlowPoint> read(bool onePerPoint, std::string& describe) const;
+};
+
 struct FitCommand {
-  std::string table, startFile, outFile = "nessSunCoeffs", fitList;
+  DataSource source;
+  std::string startFile, outFile = "nessSunCoeffs", fitList;
   bool splitResiduals = false;
   std::string ratios = "linear";  ///< RatioForm of the normal stress ratios
   double ratioStMax;
@@ -32,7 +44,8 @@ struct FitCommand {
 };
 
 struct VerifyCommand {
-  std::string coeffFile, table;
+  DataSource source;
+  std::string coeffFile;
   double tolerance = 0.25;
   double ratioStMax;
 

@@ -1,0 +1,125 @@
+#include "RheometerData.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "NessSunSchema.hpp"
+
+namespace demShear {
+
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream s(line);
+  for (std::string f; std::getline(s, f, ',');) {
+    const auto a = f.find_first_not_of(" \t\r"), b = f.find_last_not_of(" \t\r");
+    out.push_back(a == std::string::npos ? "" : f.substr(a, b - a + 1));
+  }
+  if (!line.empty() && line.back() == ',') out.push_back("");  // a last field left empty
+  return out;
+}
+
+}  // namespace
+
+std::vector<FlowPoint> readRheometerData(const std::string& path, const DataMaterial& flags,
+                                         suspension::SuspensionMaterial& material) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  auto fail = [&](int line, const std::string& what) {
+    throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
+  };
+  // the header lines "# key value" of the material
+  std::map<std::string, double> header;
+  std::string line;
+  int lineNo = 0;
+  const std::map<std::string, std::string> materialKeys = {
+      {"d", "particle diameter [m]"}, {"rho", "density [kg/m3]"}, {"kn", "contact stiffness [N/m]"},
+      {"etaFluid", "fluid viscosity [Pa s]"}};
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (line.empty() || line[0] != '#') break;
+    std::stringstream s(line.substr(1));
+    std::string key, value, rest;
+    s >> key >> value;
+    if (key.empty()) continue;
+    if (!materialKeys.count(key)) continue;  // a comment
+    double v;
+    if (!suspension::parseNumber(value, v) || !(v > 0) || !std::isfinite(v))
+      fail(lineNo, key + " must be a number > 0 (" + materialKeys.at(key) + "), got '" + value + "'");
+    if (header.count(key)) fail(lineNo, key + " is given twice");
+    header[key] = v;
+  }
+  auto pick = [&](const std::string& key, double flag) {
+    const auto it = header.find(key);
+    if (it != header.end() && flag > 0 && it->second != flag)
+      throw std::runtime_error(path + ": " + key + " " + std::to_string(it->second) + " in the file differs from --" +
+                               (key == "etaFluid" ? std::string("eta-fluid") : key) + " " + std::to_string(flag));
+    const double v = it != header.end() ? it->second : flag;
+    if (!(v > 0))
+      throw std::runtime_error(path + ": the material's " + key + " (" + materialKeys.at(key) +
+                               ") is missing: give it as a line '# " + key + " VALUE' at the top of the file or as --" +
+                               (key == "etaFluid" ? std::string("eta-fluid") : key));
+    return v;
+  };
+  material.d = pick("d", flags.d);
+  material.rho = pick("rho", flags.rho);
+  material.kn = pick("kn", flags.kn);
+  material.etaF = pick("etaFluid", flags.etaF);
+
+  // the column header (the first line that is not a comment)
+  const std::vector<std::string> head = split(line);
+  const int headLine = lineNo;
+  const std::vector<std::string> known = {"phi", "gammaDot", "sigma", "P", "sigma_err", "P_err"};
+  std::map<std::string, std::size_t> col;
+  for (std::size_t k = 0; k < head.size(); ++k) {
+    bool ok = false;
+    for (const std::string& n : known) ok = ok || head[k] == n;
+    if (!ok)
+      fail(headLine, "unknown column '" + head[k] +
+                         "' (allowed: phi, gammaDot [1/s], sigma [Pa], P [Pa], sigma_err [Pa], P_err [Pa]; SI units, "
+                         "named without them)");
+    if (col.count(head[k])) fail(headLine, "column " + head[k] + " given twice");
+    col[head[k]] = k;
+  }
+  for (const char* need : {"phi", "gammaDot", "sigma"})
+    if (!col.count(need)) fail(headLine, std::string("no column ") + need + " (needed: phi, gammaDot, sigma)");
+
+  const double t0 = material.timeScale(), stress = material.stressScale(), etaHat = material.etaHat();
+  std::vector<FlowPoint> out;
+  std::map<std::pair<double, double>, int> seen;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (line.empty() || line[0] == '#') continue;
+    const std::vector<std::string> f = split(line);
+    if (f.size() != head.size())
+      fail(lineNo, std::to_string(f.size()) + " values for " + std::to_string(head.size()) + " columns");
+    auto value = [&](const std::string& name, bool positive) {
+      const auto it = col.find(name);
+      // an optional column may be left empty in a row (P not measured there)
+      if (it == col.end() || (f[it->second].empty() && name != "phi" && name != "gammaDot" && name != "sigma"))
+        return std::nan("");
+      double v;
+      if (!suspension::parseNumber(f[it->second], v) || !std::isfinite(v))
+        fail(lineNo, name + " is not a finite number: '" + f[it->second] + "'");
+      if (positive && !(v > 0)) fail(lineNo, name + " must be > 0, got " + f[it->second]);
+      return v;
+    };
+    const double phi = value("phi", true), g = value("gammaDot", true), s = value("sigma", true);
+    const double P = value("P", true), se = value("sigma_err", false), pe = value("P_err", false);
+    if (!(phi < 0.74)) fail(lineNo, "phi must lie in (0, 0.74), got " + f[col["phi"]]);
+    const auto [it, fresh] = seen.insert({{phi, g}, lineNo});
+    if (!fresh)
+      fail(lineNo, "the state point phi " + f[col["phi"]] + ", gammaDot " + f[col["gammaDot"]] +
+                       " is already on line " + std::to_string(it->second) + " (average repeated measurements into one row)");
+    FlowPoint p{phi, g * t0, etaHat, s / stress, se / stress, P / stress, pe / stress, NAN};
+    out.push_back(p);
+  }
+  if (out.empty()) throw std::runtime_error(path + ": no data rows: the table is empty");
+  return out;
+}
+
+}  // namespace demShear
