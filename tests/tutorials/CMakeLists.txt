@@ -98,6 +98,10 @@ add_test(NAME tutorials.TaylorCouetteMigration.calibrated COMMAND ${run} TaylorC
 # 1.1e-3 at mean 0.45; tutorials/pipeMigration's table)
 add_test(NAME tutorials.pipeMigration.phi45 COMMAND ${run} pipeMigration phi45 -cells 40 -iterations 3000 -tol-phi 3e-3 -tol-u 3e-3 -tol-mass 1e-10)
 
+# The law fitted to a rheometer's flow curves (Boyer et al.'s law evaluated),
+# verified within the form's 17.5%
+add_test(NAME tutorials.rheometerFit COMMAND ${run} rheometerFit)
+
 # The decomposed runs take two cores each: ctest -j2 runs them alone, not
 # beside another (two mpirun jobs on two cores poll each other to a crawl)
 set_tests_properties(tutorials.channel.parallel tutorials.channel.plugUsualRelaxationParallel tutorials.channelMigration.parallel tutorials.pipe.parallel
