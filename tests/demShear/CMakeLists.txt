@@ -88,6 +88,8 @@ add_test(NAME demShear.badInput.fitTableAndData
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "--table excludes --data" ${ds} fit --table ${in}/twoRows.csv --data ${in}/rheometerKnown.csv --fit phiC)
 add_test(NAME demShear.badInput.fitDegenerate
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "alphaQS: sigma and P at these state points do not depend on it" ${ds} fit --data ${in}/rheometerKnown.csv --fit alphaHardF,alphaQS)
+add_test(NAME demShear.badInput.fitOnePhi
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "alphaHardF and phiC: correlation -0.99" ${ds} fit --data ${in}/rheometerOnePhi.csv --fit alphaHardF,phiC)
 add_test(NAME demShear.badInput.fitDuplicateRow
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "duplicateRow.csv:4: the state point phi=0.5.* is already on line 2" ${ds} fit --table ${in}/duplicateRow.csv --fit alphaHardF)
 add_test(NAME demShear.badInput.verifyCommentsOnlyCoefficients
