@@ -73,14 +73,15 @@ std::vector<FlowPoint> readRheometerData(const std::string& path, const DataMate
   // the column header (the first line that is not a comment)
   const std::vector<std::string> head = split(line);
   const int headLine = lineNo;
-  const std::vector<std::string> known = {"phi", "gammaDot", "sigma", "P", "sigma_err", "P_err"};
+  const std::vector<std::string> known = {"phi", "gammaDot", "sigma", "P", "sigma_err", "P_err", "N1", "N2"};
   std::map<std::string, std::size_t> col;
   for (std::size_t k = 0; k < head.size(); ++k) {
     bool ok = false;
     for (const std::string& n : known) ok = ok || head[k] == n;
     if (!ok)
       fail(headLine, "unknown column '" + head[k] +
-                         "' (allowed: phi, gammaDot [1/s], sigma [Pa], P [Pa], sigma_err [Pa], P_err [Pa]; SI units, "
+                         "' (allowed: phi, gammaDot [1/s], sigma [Pa], P [Pa], sigma_err [Pa], P_err [Pa], N1 [Pa], N2 "
+                         "[Pa]; SI units, "
                          "named without them)");
     if (col.count(head[k])) fail(headLine, "column " + head[k] + " given twice");
     col[head[k]] = k;
@@ -110,12 +111,21 @@ std::vector<FlowPoint> readRheometerData(const std::string& path, const DataMate
     };
     const double phi = value("phi", true), g = value("gammaDot", true), s = value("sigma", true);
     const double P = value("P", true), se = value("sigma_err", false), pe = value("P_err", false);
+    const double N1 = value("N1", false), N2 = value("N2", false);
     if (!(phi < 0.74)) fail(lineNo, "phi must lie in (0, 0.74), got " + f[col["phi"]]);
     const auto [it, fresh] = seen.insert({{phi, g}, lineNo});
     if (!fresh)
       fail(lineNo, "the state point phi " + f[col["phi"]] + ", gammaDot " + f[col["gammaDot"]] +
                        " is already on line " + std::to_string(it->second) + " (average repeated measurements into one row)");
     FlowPoint p{phi, g * t0, etaHat, s / stress, se / stress, P / stress, pe / stress, NAN};
+    // the normal stress ratios from P, N1 and N2 (tension positive, x flow,
+    // y gradient, z vorticity; P = -tr(sigma)/3): sigma_xx = -P + (2 N1 +
+    // N2)/3, sigma_yy = -P + (N2 - N1)/3, sigma_zz = -P - (N1 + 2 N2)/3
+    if (!std::isnan(N1) && !std::isnan(N2)) {
+      if (std::isnan(P)) fail(lineNo, "N1 and N2 need P in the same row (the ratios are sigma_yy/sigma_xx, sigma_zz/sigma_xx)");
+      const double xx = -P + (2 * N1 + N2) / 3, yy = -P + (N2 - N1) / 3, zz = -P - (N1 + 2 * N2) / 3;
+      p.lambda2 = yy / xx, p.lambda3 = zz / xx;
+    }
     out.push_back(p);
   }
   if (out.empty()) throw std::runtime_error(path + ": no data rows: the table is empty");

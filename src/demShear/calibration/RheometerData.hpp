@@ -3,6 +3,10 @@
 //   phi, gammaDot [1/s], sigma [Pa]          required
 //   P [Pa], sigma_err [Pa], P_err [Pa]       optional (P: a particle pressure
 //                                            or normal stress measurement)
+//   N1, N2 [Pa]                              optional, with P: the normal
+//                                            stress differences (tension
+//                                            positive), which give the
+//                                            ratios lambda2, lambda3 (fit --ratios)
 // and the material d [m], rho [kg/m3], kn [N/m], etaFluid [Pa s], as lines
 // "# d 1e-4" at the top of the file or as flags (both: they must agree).
 // The rows become demShear's dimensionless state points (NessSunLaw.hpp's

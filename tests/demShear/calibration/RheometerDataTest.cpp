@@ -111,3 +111,19 @@ TEST(RheometerData, BadTablesAreNamed) {
   EXPECT_TRUE(std::isnan(rows[0].P));
   EXPECT_NEAR(rows[1].P, 4 * d / kn, 1e-18);
 }
+
+// P, N1, N2 give the normal stress ratios: Morris & Boulay's lambda2 0.8,
+// lambda3 0.5 by hand: Sigma = -(3P/2.3) diag(1, 0.8, 0.5) for P = 2.3 is
+// diag(-3, -2.4, -1.5), so N1 = -0.6, N2 = -0.9
+TEST(RheometerData, NormalStressDifferencesGiveTheRatios) {
+  DataMaterial all;
+  all.d = 1e-4, all.rho = 1000, all.kn = 1, all.etaF = 1e-3;
+  suspension::SuspensionMaterial m;
+  const auto rows =
+      readRheometerData(write("rN.csv", "phi,gammaDot,sigma,P,N1,N2\n0.5,1,2,2.3,-0.6,-0.9\n0.52,1,3,4,,\n"), all, m);
+  EXPECT_NEAR(rows[0].lambda2, 0.8, 1e-14);
+  EXPECT_NEAR(rows[0].lambda3, 0.5, 1e-14);
+  EXPECT_TRUE(std::isnan(rows[1].lambda2));
+  EXPECT_THROW(readRheometerData(write("rN2.csv", "phi,gammaDot,sigma,N1,N2\n0.5,1,2,-0.6,-0.9\n"), all, m),
+               std::runtime_error);
+}
