@@ -65,3 +65,10 @@ if(TARGET demShear)
            COMMAND sh -c "d=$(mktemp -d) && $0 fit --table $1 --start $2 --output $d/nessSunCoeffs > $d/fit.txt && $3 --expect-log 'lambda2 1, lambda3 0.9 at phiC, slopes below 2 4, above 1 0.5, held outside phi \\[0.46, 0.66\\] \\(from NessSunCoeffs, constant/nessSunCoeffs\\)' include:$d/nessSunCoeffs; s=$?; rm -rf $d; exit $s"
                    $<TARGET_FILE:demShear> ${in}/ratioLines.csv ${in}/phiC058.coeffs ${check})
 endif()
+
+# The migration benchmark (src/suspensionMigration/README.md's cost figures)
+# in a tiny form, so that a change elsewhere cannot break it unseen: it runs
+# and prints both cases' ratios
+add_test(NAME bench.migration.runs
+         COMMAND sh -c "out=$($0 8 simpleFoam) && echo \"$out\" && echo \"$out\" | grep -q '^channel1D  simpleFoam.*of the flow solve' && echo \"$out\" | grep -q '^box3D      simpleFoam.*of the flow solve'"
+                 ${CMAKE_CURRENT_SOURCE_DIR}/runBenchmark)

@@ -137,3 +137,9 @@ add_test(NAME openfoam.badInput.emptySolidFractionFile
          COMMAND ${check} --derive alpha.particles alpha.particles "s/.*//"
                  --expect-fail "alpha.particles .*exists but has no FoamFile header \\(it is empty" NessSun
                  "d 1e-4, rho 1000, kn 100, nuFluid 1e-4," -readAlpha)
+
+# The viscosity models' correct() benchmark (the model's README figures) in
+# a tiny form (a 16^3 box): it runs and prints NessSun against CrossPowerLaw
+add_test(NAME bench.viscosityModels.runs
+         COMMAND sh -c "out=$($0 16) && echo \"$out\" && echo \"$out\" | grep -q 'NessSun law alone' && echo \"$out\" | grep -q 'x CrossPowerLaw'"
+                 ${CMAKE_CURRENT_SOURCE_DIR}/runBenchmark)
