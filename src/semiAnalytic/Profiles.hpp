@@ -330,16 +330,26 @@ inline StressedState gradientStressState(const NessSunLaw& law, double tau, doub
 /// -Sigma_yy) at each s, a plug where rho G s < mu(0) P. Where the ratios
 /// are constant, P itself is uniform and the profile does not depend on
 /// them. Independent of the mobility and the hindrance, and of any mesh or
-/// transport scheme.
+/// transport scheme. P0 follows from the mean phi: over the gap (a periodic
+/// channel: what it holds) or weighted by the flow (Mean::Delivered: what
+/// passes, the inflow's phi of a developing channel).
 class ChannelMigrationProfile {
  public:
+  enum class Mean { Area, Delivered };
+
   ChannelMigrationProfile(const NessSunLaw& law, double phiMean, double G, double h,
-                          double phiDilute = kDefaultPhiDilute)
+                          double phiDilute = kDefaultPhiDilute, Mean mean = Mean::Area)
       : law_(law), G_(G), h_(h), phiDilute_(phiDilute), shareC_(gradientShare(law, law.coefficients().phiC)) {
     if (!(phiMean > 0.0 && phiMean < 1.0)) throw std::invalid_argument("ChannelMigrationProfile: phi in (0, 1)");
-    P0_ = solveIncreasing([this](double P) { return meanPhi(P); }, phiMean, 1e-3 * law.stressScale(),
-                          1e-3 * law.stressScale(), "ChannelMigrationProfile: the mean phi");
+    auto f = [&](double P) { return mean == Mean::Area ? meanPhi(P) : deliveredMean(P); };
+    P0_ = solveIncreasing(f, phiMean, 1e-3 * law.stressScale(), 1e-3 * law.stressScale(),
+                          "ChannelMigrationProfile: the mean phi");
   }
+
+  /// the flow rate per unit depth [m^2/s]: 2 int_sy^h s gammaDot ds
+  double flowRate() const { return flowRate(P0_); }
+  double areaMeanSolidFraction() const { return meanPhi(P0_); }
+  double deliveredSolidFraction() const { return deliveredMean(P0_); }
 
   /// P0 [Pa]: the plug's P (at phiC), and P everywhere where the ratios are
   /// constant; -Sigma_yy = A_gg(phiC) P0 across the gap
@@ -370,6 +380,27 @@ class ChannelMigrationProfile {
     const double sy = plugHalfWidth(P0);
     const double plug = sy > 0.0 ? state(0.0, P0).state.phi * sy : 0.0;
     return (plug + integrate([&](double s) { return state(s, P0).state.phi; }, sy, h_, 32)) / h_;
+  }
+  // by parts, int_0^h U dy (a half) = int_sy^h s gammaDot ds
+  double flowRate(double P0) const {
+    const double sy = plugHalfWidth(P0);
+    return 2.0 * integrate([&](double s) { return s * state(s, P0).state.gHat; }, sy, h_, 32) / law_.timeScale();
+  }
+  // int U phi ds / int U ds over the half gap; by parts int_0^h U phi ds =
+  // int_sy^h gammaDot(s) M(s) ds, M(s) = int_0^s phi (cumulative over panels)
+  double deliveredMean(double P0) const {
+    const double sy = plugHalfWidth(P0);
+    if (!(sy < h_)) return meanPhi(P0);  // no flow: what the channel holds
+    const int panels = 32;
+    const double dh = (h_ - sy) / panels;
+    auto phiAt = [&](double s) { return state(s, P0).state.phi; };
+    double M = sy > 0.0 ? state(0.0, P0).state.phi * sy : 0.0, sum = 0.0;
+    for (int k = 0; k < panels; ++k) {
+      const double a = sy + k * dh;
+      sum += integrate([&](double s) { return state(s, P0).state.gHat * (M + integrate(phiAt, a, s, 1)); }, a, a + dh, 1);
+      M += integrate(phiAt, a, a + dh, 1);
+    }
+    return sum / law_.timeScale() / (0.5 * flowRate(P0));
   }
 
   const NessSunLaw& law_;

@@ -369,7 +369,17 @@ int main(int argc, char** argv) {
   CLI::App* mi = app.add_subcommand("channelMigration",
                                     "steady shear-induced migration in the channel (suspension balance model), --phi the mean");
   common(mi);
-  mi->add_option("--G", G, "kinematic pressure gradient [m/s^2]")->required()->check(CLI::PositiveNumber);
+  CLI::Option* miG = mi->add_option("--G", G, "kinematic pressure gradient [m/s^2]")->check(CLI::PositiveNumber);
+  double flowRate = 0.0;
+  CLI::Option* miQ = mi->add_option("--flow-rate", flowRate,
+                                    "instead of --G: the flow rate per unit depth [m^2/s] (a developing channel's "
+                                    "inflow), G found to carry it")
+                         ->check(CLI::PositiveNumber);
+  miG->excludes(miQ);
+  bool channelDelivered = false;
+  mi->add_flag("--delivered", channelDelivered,
+               "--phi is the delivered (flow-weighted) solid fraction, a developing channel's inflow; default: the "
+               "mean over the gap, what a periodic channel holds");
   mi->add_option("--h", h, "channel half-width [m]")->required()->check(CLI::PositiveNumber);
   mi->add_option("--foam-phi", foamPhi, "OpenFOAM solid fraction (foamDictionary -value of the phi field)");
   mi->add_option("--tol-phi", tolPhi, "fail above this relative L2 solid fraction error");
@@ -491,7 +501,16 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (mi->parsed()) {
-      const ChannelMigrationProfile p(law, phi, G, h, phiDilute);
+      using Mean = ChannelMigrationProfile::Mean;
+      const Mean mean = channelDelivered ? Mean::Delivered : Mean::Area;
+      if (miQ->count() > 0) {
+        G = solveIncreasing([&](double g) { return ChannelMigrationProfile(law, phi, g, h, phiDilute, mean).flowRate(); },
+                            flowRate, 1e-3, 1e-3, "channelMigration: the pressure gradient of --flow-rate");
+        std::printf("channelMigration: G %.6g m/s2 carries the flow rate %.6g m2/s\n", G, flowRate);
+      } else if (!(G > 0)) {
+        throw std::runtime_error("channelMigration: give --G or --flow-rate");
+      }
+      const ChannelMigrationProfile p(law, phi, G, h, phiDilute, mean);
       if (law.coefficients().normalStress.constant())
         std::printf("channelMigration: mean phi %.4g, steady particle pressure P0 %.6g Pa, plug half-width %.4g m (%.1f%% of h)\n",
                     phi, p.pressure(), p.plugHalfWidth(), 100.0 * p.plugHalfWidth() / h);

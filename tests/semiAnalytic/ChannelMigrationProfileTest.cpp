@@ -123,3 +123,24 @@ TEST(ChannelMigrationProfile, WithRatiosVaryingInPhiSigmaYYIsUniform) {
   for (int k = 0; k <= n; ++k) sum += (k == 0 || k == n ? 0.5 : 1.0) * p.solidFraction(h * k / n);
   EXPECT_NEAR(sum / n, 0.5, 2e-6);
 }
+
+// The flow rate and the means by trapezoids of the profile's own U and phi:
+// the delivered (flow-weighted) phi of a developing channel's inflow; the
+// plug, densest and fastest, makes it larger than what the channel holds
+TEST(ChannelMigrationProfile, DeliveredMeanAndFlowRateByQuadraturesOfTheirOwn) {
+  const NessSunLaw law = tutorialMaterial(1.0);
+  const double h = 5e-3, G = 0.007;
+  const ChannelMigrationProfile p(law, 0.45, G, h, kDefaultPhiDilute, ChannelMigrationProfile::Mean::Delivered);
+  const int n = 4000;
+  double q = 0, qphi = 0, area = 0;
+  for (int k = 0; k <= n; ++k) {
+    const double y = 2 * h * k / n, w = (k == 0 || k == n ? 0.5 : 1.0) * 2 * h / n;
+    const double u = p.velocity(y), phi = p.solidFraction(y);
+    q += w * u, qphi += w * u * phi, area += w * phi;
+  }
+  EXPECT_NEAR(q / p.flowRate(), 1.0, 2e-6);
+  EXPECT_NEAR(qphi / q, 0.45, 2e-6);
+  EXPECT_NEAR(p.deliveredSolidFraction(), 0.45, 1e-9);
+  EXPECT_NEAR(area / (2 * h), p.areaMeanSolidFraction(), 2e-6);
+  EXPECT_LT(p.areaMeanSolidFraction(), 0.45);
+}
