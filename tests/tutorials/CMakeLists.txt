@@ -102,6 +102,14 @@ add_test(NAME tutorials.pipeMigration.phi45 COMMAND ${run} pipeMigration phi45 -
 # verified within the form's 17.5%
 add_test(NAME tutorials.rheometerFit COMMAND ${run} rheometerFit)
 
+# A developing channel with an inlet and an outlet, coarse (50 x 10 cells,
+# 800 iterations, particles of 0.8 mm so that it develops well inside): the
+# solid balance of every call within 1e-9 of its throughput, and the
+# outlet against the developed state at the same flow rate and delivered phi
+# (measured 3.8e-2 and 1.4e-2 on this mesh; 1.2e-2 and 4.3e-3 at 100 x 20,
+# d 0.4 mm, tutorials/channelDevelopment's table)
+add_test(NAME tutorials.channelDevelopment.coarse COMMAND ${run} channelDevelopment -d 8e-4 -cells 50 10 -iterations 800 -tol-phi 0.06 -tol-u 0.025 -tol-balance 1e-9)
+
 # The decomposed runs take two cores each: ctest -j2 runs them alone, not
 # beside another (two mpirun jobs on two cores poll each other to a crawl)
 set_tests_properties(tutorials.channel.parallel tutorials.channel.plugUsualRelaxationParallel tutorials.channelMigration.parallel tutorials.pipe.parallel
