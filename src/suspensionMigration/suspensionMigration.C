@@ -556,18 +556,20 @@ void Foam::functionObjects::suspensionMigration::stressShape
 (
     const Frame& fr,
     const volScalarField& alpha,
-    Iterate& it,
-    volScalarField& dLnA
+    Iterate& it
 ) const
 {
     // A = 3 Q/(1 + lambda2 + lambda3) of the local shear frame, the ratios
     // at the cell's phi (NormalStressRatios.hpp); where they are constant,
-    // once per call
+    // once per call (and the Jacobian takes dP/dphi as it is)
     const bool constant = ratios_.constant();
-    dLnA = dimensionedScalar(dimless, Zero);
     if (it.shaped && constant)
     {
         return;
+    }
+    if (!constant)
+    {
+        it.slope = it.dPdPhi;
     }
     forAll(it.A, celli)
     {
@@ -594,7 +596,7 @@ void Foam::functionObjects::suspensionMigration::stressShape
         );
         if (f.defined && !constant)
         {
-            dLnA[celli] = suspension::gradientShareLogSlope
+            it.slope[celli] += it.P[celli]*suspension::gradientShareLogSlope
             (
                 r.lambda2, r.lambda3, r.dLambda2, r.dLambda3
             );
@@ -755,14 +757,8 @@ void Foam::functionObjects::suspensionMigration::migrationFluxes
     it.dPdPhi.correctBoundaryConditions();
     it.f.correctBoundaryConditions();
 
-    // A at this phi, and the Jacobian's slope of P A_gg
-    volScalarField dLnA
-    (
-        scratch("migrationLogSlopeOfA"), mesh_,
-        dimensionedScalar(dimless, Zero), calculatedFvPatchScalarField::typeName
-    );
-    stressShape(fr, alpha, it, dLnA);
-    it.slope = it.dPdPhi + it.P*dLnA;
+    // A at this phi, and (where the ratios vary) the Jacobian's slope of P A_gg
+    stressShape(fr, alpha, it);
 
     // j_f = -M_f [(n.A_f.n) snGrad(P) |S_f| + (tangential part of A_f S_f).
     // grad(P)_f + P_f div(A)_f . S_f], and K_f = M_f n.A_f.n of its normal
@@ -809,7 +805,8 @@ Foam::functionObjects::suspensionMigration::pressureJacobian
     fvScalarMatrix& jac = tjac.ref();
     const labelUList& own = mesh_.owner();
     const labelUList& nei = mesh_.neighbour();
-    const scalarField& dP = it.slope.primitiveField();
+    const volScalarField& slope = ratios_.constant() ? it.dPdPhi : it.slope;
+    const scalarField& dP = slope.primitiveField();
     scalarField& lower = jac.lower();  // first: a copy of upper
     scalarField& upper = jac.upper();
     forAll(upper, facei)
@@ -823,7 +820,7 @@ Foam::functionObjects::suspensionMigration::pressureJacobian
         const labelUList& fc = mesh_.boundary()[patchi].faceCells();
         scalarField& ic = jac.internalCoeffs()[patchi];
         scalarField& bc = jac.boundaryCoeffs()[patchi];
-        const fvPatchScalarField& dPp = it.slope.boundaryField()[patchi];
+        const fvPatchScalarField& dPp = slope.boundaryField()[patchi];
         const scalarField dPn
         (
             dPp.coupled() ? dPp.patchNeighbourField() : tmp<scalarField>(dPp)

@@ -238,7 +238,8 @@ class suspensionMigration
             surfaceScalarField ASn;  //- n.A_f.n |S_f|
             surfaceScalarField divAS;//- div(A)_f . S_f
             bool shaped;             //- A is set for this call
-            //- The Jacobian's slope: dP/dphi + P d ln(A_gg)/dphi [Pa]
+            //- The Jacobian's slope where the ratios vary: dP/dphi + P d
+            //- ln(A_gg)/dphi [Pa] (constant ratios: dPdPhi itself)
             volScalarField slope;
             explicit Iterate(const suspensionMigration& owner);
         };
@@ -264,13 +265,14 @@ class suspensionMigration
         //- Each cell's shear frame (MigrationLaw.hpp) as the rows of E
         tmp<volTensorField> shearFrames(const volVectorField& U) const;
 
-        //- The iterate's A, its face products and d ln(A_gg)/dphi at alpha
+        //- The iterate's A and its face products at alpha, and where the
+        //- ratios vary the Jacobian's slope dP/dphi + P d ln(A_gg)/dphi
+        //- (after migrationFluxes has set P and dP/dphi)
         void stressShape
         (
             const Frame& fr,
             const volScalarField& alpha,
-            Iterate& it,
-            volScalarField& dLnA
+            Iterate& it
         ) const;
 
         //- At start-up: the ratios from the NessSun model's coefficients or
