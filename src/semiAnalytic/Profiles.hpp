@@ -55,6 +55,22 @@ inline double integrate(const std::function<double(double)>& f, double a, double
   return 0.5 * h * sum;
 }
 
+/// int_a^b U(s) w(s) ds plus the plug's U(a) M0, with U(s) = int_s^b gd (a
+/// no-slip wall at b, a plug of weight M0 = int_0^a w inside a): by parts
+/// int_a^b gd(s) M(s) ds, M(s) = M0 + int_a^s w, cumulative over the panels.
+/// The flow-weighted integrals of the migration profiles' delivered phi
+inline double integrateByParts(const std::function<double(double)>& gd, const std::function<double(double)>& w,
+                               double a, double b, double M0, int panels) {
+  const double h = (b - a) / panels;
+  double M = M0, sum = 0.0;
+  for (int k = 0; k < panels; ++k) {
+    const double lo = a + k * h;
+    sum += integrate([&](double s) { return gd(s) * (M + integrate(w, lo, s, 1)); }, lo, lo + h, 1);
+    M += integrate(w, lo, lo + h, 1);
+  }
+  return sum;
+}
+
 /// Plane Poiseuille flow between walls at y = 0 and y = 2h driven by the
 /// kinematic pressure gradient G [m/s^2] (force per unit mass).
 class ChannelProfile {
@@ -386,20 +402,13 @@ class ChannelMigrationProfile {
     const double sy = plugHalfWidth(P0);
     return 2.0 * integrate([&](double s) { return s * state(s, P0).state.gHat; }, sy, h_, 32) / law_.timeScale();
   }
-  // int U phi ds / int U ds over the half gap; by parts int_0^h U phi ds =
-  // int_sy^h gammaDot(s) M(s) ds, M(s) = int_0^s phi (cumulative over panels)
+  // int U phi ds / int U ds over the half gap (integrateByParts)
   double deliveredMean(double P0) const {
     const double sy = plugHalfWidth(P0);
     if (!(sy < h_)) return meanPhi(P0);  // no flow: what the channel holds
-    const int panels = 32;
-    const double dh = (h_ - sy) / panels;
-    auto phiAt = [&](double s) { return state(s, P0).state.phi; };
-    double M = sy > 0.0 ? state(0.0, P0).state.phi * sy : 0.0, sum = 0.0;
-    for (int k = 0; k < panels; ++k) {
-      const double a = sy + k * dh;
-      sum += integrate([&](double s) { return state(s, P0).state.gHat * (M + integrate(phiAt, a, s, 1)); }, a, a + dh, 1);
-      M += integrate(phiAt, a, a + dh, 1);
-    }
+    const double plug = sy > 0.0 ? state(0.0, P0).state.phi * sy : 0.0;
+    const double sum = integrateByParts([&](double s) { return state(s, P0).state.gHat; },
+                                        [&](double s) { return state(s, P0).state.phi; }, sy, h_, plug, 32);
     return sum / law_.timeScale() / (0.5 * flowRate(P0));
   }
 
@@ -649,19 +658,13 @@ class PipeMigrationProfile {
     return 2.0 * (plug + integrate([&](double r) { return r * state(r, P0).state.phi; }, rp, R_, kPanels)) /
            (R_ * R_);
   }
-  // int u phi r dr / int u r dr; by parts, int_0^R u phi r dr = int_rp^R
-  // gammaDot(s) M(s) ds with M(s) = int_0^s phi r dr (cumulative over the
-  // panels), and int_0^R u r dr = Q/(2 pi)
+  // int u phi r dr / int u r dr (integrateByParts; int_0^R u r dr = Q/(2 pi))
   double deliveredMean(double P0) const {
-    const double rp = plugRadius(P0), h = (R_ - rp) / kPanels;
+    const double rp = plugRadius(P0);
     if (!(rp < R_)) return areaMean(P0);  // no flow: what the pipe holds (the limit)
     auto phiR = [&](double r) { return r * state(r, P0).state.phi; };
-    double M = rp > 0.0 ? integrate(phiR, 0.0, rp, 4) : 0.0, sum = 0.0;
-    for (int k = 0; k < kPanels; ++k) {
-      const double a = rp + k * h;
-      sum += integrate([&](double s) { return state(s, P0).state.gHat * (M + integrate(phiR, a, s, 1)); }, a, a + h, 1);
-      M += integrate(phiR, a, a + h, 1);
-    }
+    const double plug = rp > 0.0 ? integrate(phiR, 0.0, rp, 4) : 0.0;
+    const double sum = integrateByParts([&](double r) { return state(r, P0).state.gHat; }, phiR, rp, R_, plug, kPanels);
     return sum / law_.timeScale() / (flowRate(P0) / (2.0 * M_PI));
   }
 
