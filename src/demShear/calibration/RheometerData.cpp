@@ -23,7 +23,49 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
+// the columns, each declared once: name, unit (for messages), required
+struct DataColumn {
+  const char* name;
+  const char* unit;
+  bool required;
+};
+const DataColumn kColumns[] = {{"phi", "", true},        {"gammaDot", " [1/s]", true}, {"sigma", " [Pa]", true},
+                               {"P", " [Pa]", false},     {"sigma_err", " [Pa]", false}, {"P_err", " [Pa]", false},
+                               {"N1", " [Pa]", false},    {"N2", " [Pa]", false}};
+
+const DataColumn* dataColumn(const std::string& name) {
+  for (const DataColumn& c : kColumns)
+    if (name == c.name) return &c;
+  return nullptr;
+}
+
+std::string columnList(bool requiredOnly, bool withUnits) {
+  std::string all;
+  for (const DataColumn& c : kColumns)
+    if (c.required || !requiredOnly) all += (all.empty() ? "" : ", ") + std::string(c.name) + (withUnits ? c.unit : "");
+  return all;
+}
+
+// the material's keys as the header and the flags name them
+struct MaterialKey {
+  const char* key;
+  const char* flag;
+  const char* help;
+};
+const MaterialKey kMaterial[] = {{"d", "d", "particle diameter [m]"},
+                                 {"rho", "rho", "density [kg/m3]"},
+                                 {"kn", "kn", "contact stiffness [N/m]"},
+                                 {"etaFluid", "eta-fluid", "fluid viscosity [Pa s]"}};
+
+const MaterialKey* materialKey(const std::string& key) {
+  for (const MaterialKey& m : kMaterial)
+    if (key == m.key) return &m;
+  return nullptr;
+}
+
 }  // namespace
+
+std::string rheometerColumns() { return columnList(false, true) + " (required: " + columnList(true, false) + ")"; }
 
 std::vector<FlowPoint> readRheometerData(const std::string& path, const DataMaterial& flags,
                                          suspension::SuspensionMaterial& material) {
@@ -36,33 +78,30 @@ std::vector<FlowPoint> readRheometerData(const std::string& path, const DataMate
   std::map<std::string, double> header;
   std::string line;
   int lineNo = 0;
-  const std::map<std::string, std::string> materialKeys = {
-      {"d", "particle diameter [m]"}, {"rho", "density [kg/m3]"}, {"kn", "contact stiffness [N/m]"},
-      {"etaFluid", "fluid viscosity [Pa s]"}};
   while (std::getline(in, line)) {
     ++lineNo;
     if (line.empty() || line[0] != '#') break;
     std::stringstream s(line.substr(1));
-    std::string key, value, rest;
+    std::string key, value;
     s >> key >> value;
-    if (key.empty()) continue;
-    if (!materialKeys.count(key)) continue;  // a comment
+    const MaterialKey* mk = materialKey(key);
+    if (!mk) continue;  // a comment
     double v;
     if (!suspension::parseNumber(value, v) || !(v > 0) || !std::isfinite(v))
-      fail(lineNo, key + " must be a number > 0 (" + materialKeys.at(key) + "), got '" + value + "'");
+      fail(lineNo, key + " must be a number > 0 (" + mk->help + "), got '" + value + "'");
     if (header.count(key)) fail(lineNo, key + " is given twice");
     header[key] = v;
   }
   auto pick = [&](const std::string& key, double flag) {
+    const MaterialKey& mk = *materialKey(key);
     const auto it = header.find(key);
     if (it != header.end() && flag > 0 && it->second != flag)
       throw std::runtime_error(path + ": " + key + " " + std::to_string(it->second) + " in the file differs from --" +
-                               (key == "etaFluid" ? std::string("eta-fluid") : key) + " " + std::to_string(flag));
+                               mk.flag + " " + std::to_string(flag));
     const double v = it != header.end() ? it->second : flag;
     if (!(v > 0))
-      throw std::runtime_error(path + ": the material's " + key + " (" + materialKeys.at(key) +
-                               ") is missing: give it as a line '# " + key + " VALUE' at the top of the file or as --" +
-                               (key == "etaFluid" ? std::string("eta-fluid") : key));
+      throw std::runtime_error(path + ": the material's " + key + " (" + mk.help + ") is missing: give it as a line '# " +
+                               key + " VALUE' at the top of the file or as --" + mk.flag);
     return v;
   };
   material.d = pick("d", flags.d);
@@ -73,21 +112,17 @@ std::vector<FlowPoint> readRheometerData(const std::string& path, const DataMate
   // the column header (the first line that is not a comment)
   const std::vector<std::string> head = split(line);
   const int headLine = lineNo;
-  const std::vector<std::string> known = {"phi", "gammaDot", "sigma", "P", "sigma_err", "P_err", "N1", "N2"};
   std::map<std::string, std::size_t> col;
   for (std::size_t k = 0; k < head.size(); ++k) {
-    bool ok = false;
-    for (const std::string& n : known) ok = ok || head[k] == n;
-    if (!ok)
-      fail(headLine, "unknown column '" + head[k] +
-                         "' (allowed: phi, gammaDot [1/s], sigma [Pa], P [Pa], sigma_err [Pa], P_err [Pa], N1 [Pa], N2 "
-                         "[Pa]; SI units, "
-                         "named without them)");
+    if (!dataColumn(head[k]))
+      fail(headLine, "unknown column '" + head[k] + "' (allowed: " + columnList(false, true) +
+                         "; SI units, named without them)");
     if (col.count(head[k])) fail(headLine, "column " + head[k] + " given twice");
     col[head[k]] = k;
   }
-  for (const char* need : {"phi", "gammaDot", "sigma"})
-    if (!col.count(need)) fail(headLine, std::string("no column ") + need + " (needed: phi, gammaDot, sigma)");
+  for (const DataColumn& c : kColumns)
+    if (c.required && !col.count(c.name))
+      fail(headLine, std::string("no column ") + c.name + " (needed: " + columnList(true, false) + ")");
 
   const double t0 = material.timeScale(), stress = material.stressScale(), etaHat = material.etaHat();
   std::vector<FlowPoint> out;
@@ -101,8 +136,7 @@ std::vector<FlowPoint> readRheometerData(const std::string& path, const DataMate
     auto value = [&](const std::string& name, bool positive) {
       const auto it = col.find(name);
       // an optional column may be left empty in a row (P not measured there)
-      if (it == col.end() || (f[it->second].empty() && name != "phi" && name != "gammaDot" && name != "sigma"))
-        return std::nan("");
+      if (it == col.end() || (f[it->second].empty() && !dataColumn(name)->required)) return std::nan("");
       double v;
       if (!suspension::parseNumber(f[it->second], v) || !std::isfinite(v))
         fail(lineNo, name + " is not a finite number: '" + f[it->second] + "'");

@@ -31,6 +31,9 @@ struct DataMaterial {
   double d = 0.0, rho = 0.0, kn = 0.0, etaF = 0.0;
 };
 
+/// The columns with their units, and which are required (for help texts)
+std::string rheometerColumns();
+
 /// Read the file; `flags` (zeros: not given) fill or check its header.
 /// Refused with file:line: a missing or unknown column (units are SI, in
 /// the names above), a value that is not a finite number, phi outside (0,

@@ -11,6 +11,7 @@
 
 #include "calibration/Fit.hpp"
 #include "calibration/RatioFit.hpp"
+#include "calibration/RheometerData.hpp"
 #include "io/CoefficientsFile.hpp"
 #include "io/Config.hpp"
 
@@ -19,9 +20,8 @@ namespace demShear {
 void DataSource::add(CLI::App* app, const char* tableHelp) {
   CLI::Option* t = app->add_option("--table", table, tableHelp)->check(CLI::ExistingFile);
   CLI::Option* d = app->add_option("--data", data,
-                                   "dimensional flow curves instead (a rheometer's): CSV columns phi, gammaDot [1/s], "
-                                   "sigma [Pa], optional P [Pa], sigma_err, P_err; the material as '# d 1e-4' lines "
-                                   "or the flags below")
+                                   "dimensional flow curves instead (a rheometer's): CSV columns " + rheometerColumns() +
+                                       "; the material as '# d 1e-4' lines or the flags below")
                        ->check(CLI::ExistingFile);
   t->excludes(d);
   app->add_option("--d", material.d, "--data: particle diameter [m]")->check(CLI::PositiveNumber);
@@ -102,10 +102,10 @@ RatioFitResult FitCommand::fitRatios(const std::vector<FlowPoint>& data,
     if (it != f.errors.end()) std::printf("  %-18s %12.6g +- %.3g\n", key, v, it->second);
     else std::printf("  %-18s %12.6g (held)\n", key, v);
   };
+  suspension::NessSunCoefficients t = c;
+  t.normalStress = q;
   for (const suspension::CoefficientSpec& k : suspension::nessSunSchema())
     if (k.part == suspension::CoefficientPart::NormalStress) {
-      suspension::NessSunCoefficients t;
-      t.normalStress = q;
       const bool range = std::string(k.key) == "lambdaPhiMin" || std::string(k.key) == "lambdaPhiMax";
       if (range && !f.errors.empty() && k.get(t) != k.defaultValue())
         std::printf("  %-18s %12.6g (the %s phi of those points)\n", k.key, k.get(t),
@@ -113,11 +113,7 @@ RatioFitResult FitCommand::fitRatios(const std::vector<FlowPoint>& data,
       else
         show(k.key, k.get(t));
     }
-  const std::string rel = suspension::coefficientRelations([&] {
-    suspension::NessSunCoefficients t = c;
-    t.normalStress = q;
-    return t;
-  }());
+  const std::string rel = suspension::coefficientRelations(t);
   if (!rel.empty()) throw ConfigError("demShear fit: the fitted ratios: " + rel);
   return f;
 }
@@ -153,8 +149,7 @@ int FitCommand::execute() const {
     if (!n.empty()) names.push_back(n);
   if (names.empty() && ratios == name(RatioForm::Held))
     throw ConfigError("nothing to fit: give --fit (the law's coefficients) or --ratios linear or constant");
-  suspension::NessSunCoefficients start;
-  if (!startFile.empty()) start = readCoefficients(startFile);
+  suspension::NessSunCoefficients start = coefficientsOrTableI(startFile);
   for (const auto& n : names) coefficientRef(start, n);  // unknown names stop here
   const FitResult r = fitTheLaw(data, start, names);
   const RatioFitResult ratioFit = fitRatios(data, r.coeffs);
@@ -195,8 +190,7 @@ int VerifyCommand::execute() const {
   std::string described;
   const std::vector<FlowPoint> data = source.read(false, described);
   std::vector<std::string> defaulted;
-  const suspension::NessSunCoefficients c = coeffFile.empty() ? suspension::NessSunCoefficients{}
-                                                              : readCoefficients(coeffFile, &defaulted);
+  const suspension::NessSunCoefficients c = coefficientsOrTableI(coeffFile, &defaulted);
   if (coeffFile.empty()) std::printf("demShear verify: Table I's coefficients (no --coeffs)\n");
   if (!defaulted.empty()) {
     std::string keys;
@@ -257,8 +251,7 @@ CLI::App* CoeffsCommand::add(CLI::App& app) {
 
 int CoeffsCommand::execute() const {
   std::vector<std::string> defaulted;
-  const suspension::NessSunCoefficients c =
-      coeffFile.empty() ? suspension::NessSunCoefficients{} : readCoefficients(coeffFile, &defaulted);
+  const suspension::NessSunCoefficients c = coefficientsOrTableI(coeffFile, &defaulted);
   if (!keys.empty()) {
     std::stringstream ss(keys);
     for (std::string k; std::getline(ss, k, ',');) {
@@ -289,8 +282,7 @@ CLI::App* CurveCommand::add(CLI::App& app) {
 
 int CurveCommand::execute() const {
   const std::vector<FlowPoint> data = readFlowCurve(table);
-  const suspension::NessSunCoefficients c =
-      coeffFile.empty() ? suspension::NessSunCoefficients{} : readCoefficients(coeffFile);
+  const suspension::NessSunCoefficients c = coefficientsOrTableI(coeffFile);
   std::map<std::pair<double, double>, std::pair<double, double>> range;  // (phi, eta) -> rates
   for (const FlowPoint& p : data) {
     auto it = range.find({p.phi, p.etaHat});

@@ -153,4 +153,10 @@ inline suspension::NessSunCoefficients readCoefficients(const std::string& path,
   return c;
 }
 
+/// A file's coefficients, or Table I's where no file is given (path empty)
+inline suspension::NessSunCoefficients coefficientsOrTableI(const std::string& path,
+                                                            std::vector<std::string>* defaulted = nullptr) {
+  return path.empty() ? suspension::NessSunCoefficients{} : readCoefficients(path, defaulted);
+}
+
 }  // namespace demShear
