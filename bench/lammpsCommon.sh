@@ -19,8 +19,11 @@ needLammps() {
 }
 
 lammpsStateFromDemShear() {
-    demShear run --quiet --particles 2000 --phi "$1" --gamma-dot-hat "$2" --strain 1e-4 \
-        --transient-strain 0 --output init --overwrite "${@:3}" > /dev/null
+    # a packing grown and sheared by 1e-4: sampled every 1e-5 (the run refuses
+    # fewer than 10 samples in its averages)
+    printf '[run]\nsampleStrain = 1e-5\n' > init.toml
+    demShear run --quiet --config init.toml --particles 2000 --phi "$1" --gamma-dot-hat "$2" \
+        --strain 1e-4 --transient-strain 0 --output init --overwrite "${@:3}" > /dev/null
     awk 'NR==1{n=$1} NR==2{match($0,/Lattice="[^"]*"/); split(substr($0,RSTART+9,RLENGTH-10),L," ");
           print "demShear initial state\n\n" n " atoms\n2 atom types\n\n0 " L[1] " xlo xhi\n0 " L[5] " ylo yhi\n0 " L[9] " zlo zhi\n0 0 0 xy xz yz\n\nAtoms # sphere\n"}
          NR>2{t=($1=="L")?2:1; printf "%d %d %.10g 1 %s %s %s\n", NR-2, t, 2*$8, $2, $3, $4}' \

@@ -103,3 +103,6 @@ bad_run(presetWithoutLubrication "--no-lubrication = false contradicts --preset 
 # prints every case of its table
 add_test(NAME demShear.bench.runs
          COMMAND sh -c "out=$($0 bench --steps 20 --particles 300 --repeats 1) && echo \"$out\" && echo \"$out\" | grep -q 'lubricated explicit, 1 thread' && echo \"$out\" | grep -q 'dry, 1 thread'" ${ds})
+# bench/lammpsCompare (bench/README.md's LAMMPS figures) in a short form
+add_test(NAME bench.lammpsCompare.runs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkLammpsCompare)
+set_tests_properties(bench.lammpsCompare.runs PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
