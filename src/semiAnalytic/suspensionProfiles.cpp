@@ -301,344 +301,422 @@ double wallLayer(const suspension::PipeMigrationProfile& p, double phi, double R
   return R - 0.5 * (lo + hi);
 }
 
+/// Every option of every subcommand: CLI11 binds them here, the run
+/// functions read them
+struct Options {
+  std::string coeffsFile, phase;
+  double phi = 0.0;
+  Comparison cmp;
+  double G = 0.0, h = 0.0, Uw = 0.0, H = 0.0, Ri = 0.0, Ro = 0.0, omega = 0.0, R = 0.0;
+  double tolQ = -1.0, tolPhi = -1.0, flowRate = 0.0, lambda2 = 0.8;
+  double phiDilute = suspension::kDefaultPhiDilute;
+  bool channelDelivered = false, delivered = false;
+  std::string foamV, foamPhi, curveCsv;
+  std::vector<double> Gs;
+  CLI::Option* flowRateOption = nullptr;  // channelMigration --flow-rate
+  CLI::Option* lambda2Option = nullptr;   // taylorCouetteMigration --lambda2
+  double R0 = 0.0, H0 = 0.0, gravity = 9.81, tolShape = -1.0, tolVolume = -1.0;
+  std::string foamC, foamAlpha, shapeCsv, regime = "spread";
+};
+
+using Run = int (*)(const NessSunLaw&, Options&);
+
+const char* const phiDiluteHelp = "the migration's phiDilute: below it its P goes to zero with phi, [0, phiC)";
+
+// the material and its solid fraction, which every subcommand needs
+void addMaterial(CLI::App* s, Options& o) {
+  s->add_option("--coeffs", o.coeffsFile, "transportProperties as printed by foamDictionary -expand (its NessSunCoeffs are used)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  s->add_option("--phi", o.phi, "uniform solid fraction [-]")->required()->check(CLI::Range(0.0, 1.0));
+  s->add_option("--phase", o.phase, "the VOF phase whose NessSunCoeffs these are: its rho is the law's where NessSunCoeffs has none");
+}
+
+// and OpenFOAM's fields to compare with, for the profile subcommands
+void addComparison(CLI::App* s, Options& o) {
+  addMaterial(s, o);
+  Comparison& cmp = o.cmp;
+  s->add_option("--foam-y", cmp.foamY, "OpenFOAM cell centres (foamDictionary -value of C)");
+  s->add_option("--foam-u", cmp.foamU, "OpenFOAM velocity (foamDictionary -value of U)");
+  s->add_option("--foam-tau", cmp.foamTau, "OpenFOAM wall shear stress on the wall patch");
+  s->add_option("--foam-nu", cmp.foamNu, "couette: OpenFOAM's nu field, for solvers without wallShearStress; tau = rho nu U/H");
+  s->add_option("--csv", cmp.csv, "write position, OpenFOAM and semi-analytic velocity");
+  s->add_option("--tol-u", cmp.tolU, "fail above this relative L2 velocity error");
+  s->add_option("--tol-tau", cmp.tolTau, "fail above this wall shear stress error");
+}
+
+// the solid fraction to compare with, for the migration subcommands
+void addMigration(CLI::App* s, Options& o) {
+  addComparison(s, o);
+  s->add_option("--foam-phi", o.foamPhi, "OpenFOAM solid fraction (foamDictionary -value of the phi field)");
+  s->add_option("--tol-phi", o.tolPhi, "fail above this relative L2 solid fraction error");
+  s->add_option("--phi-dilute", o.phiDilute, phiDiluteHelp)->check(CLI::Range(0.0, 1.0))->capture_default_str();
+}
+
+void addCylinders(CLI::App* s, Options& o) {
+  s->add_option("--Ri", o.Ri, "inner radius [m]")->required()->check(CLI::PositiveNumber);
+  s->add_option("--Ro", o.Ro, "outer radius [m]")->required()->check(CLI::PositiveNumber);
+  s->add_option("--omega", o.omega, "inner angular velocity [rad/s]")->required()->check(CLI::PositiveNumber);
+}
+
+// ---- channel --------------------------------------------------------------
+
+CLI::App* addChannel(CLI::App& app, Options& o) {
+  CLI::App* s = app.add_subcommand("channel", "plane Poiseuille flow, walls at y = 0 and 2h");
+  addComparison(s, o);
+  s->add_option("--G", o.G, "kinematic pressure gradient [m/s^2]")->required()->check(CLI::PositiveNumber);
+  s->add_option("--h", o.h, "channel half-width [m]")->required()->check(CLI::PositiveNumber);
+  return s;
+}
+
+int runChannel(const NessSunLaw& law, Options& o) {
+  const ChannelProfile p(law, o.phi, o.G, o.h);
+  std::printf("channel: phi %.4g, yield stress %.6g Pa, wall shear stress %.6g Pa, plug half-width %.4g m (%.1f%% of h)\n",
+              o.phi, law.yieldStress(o.phi), p.wallShearStress(), p.plugHalfWidth(), 100.0 * p.plugHalfWidth() / o.h);
+  describe(law, o.phi, p.shearRateAt(o.h), "at the wall");
+  return compare(o.cmp, [&](double y) { return p.velocity(y); }, p.wallShearStress(), law.material().rho, "y", 0);
+}
+
+// ---- couette ---------------------------------------------------------------
+
+CLI::App* addCouette(CLI::App& app, Options& o) {
+  CLI::App* s = app.add_subcommand("couette", "planar Couette flow, top wall at y = H moving at U");
+  addComparison(s, o);
+  s->add_option("--U", o.Uw, "top wall speed [m/s]")->required()->check(CLI::PositiveNumber);
+  s->add_option("--H", o.H, "gap [m]")->required()->check(CLI::PositiveNumber);
+  return s;
+}
+
+int runCouette(const NessSunLaw& law, Options& o) {
+  const double rho = law.material().rho, gd = o.Uw / o.H, tau = law.shearStress(o.phi, gd);
+  std::printf("couette: phi %.4g, shear stress %.6g Pa (yield stress %.6g Pa)\n", o.phi, tau, law.yieldStress(o.phi));
+  describe(law, o.phi, gd, "everywhere");
+  if (!o.cmp.foamNu.empty()) {
+    // uniform stress: tau = rho nu gammaDot in every cell
+    const std::vector<double> nu = foamNumbers(fileText(o.cmp.foamNu));
+    double worst = 0.0;
+    for (double v : nu) worst = std::max(worst, std::fabs(rho * v * gd - tau) / tau);
+    std::printf("shear stress rho nu U/H: worst relative error %.3e over %zu cells\n", worst, nu.size());
+    if (!withinTolerance("shear stress", worst, o.cmp.tolTau)) return 1;
+  }
+  return compare(o.cmp, [&](double y) { return gd * y; }, tau, rho, "y", 0);
+}
+
+// ---- taylorCouette ---------------------------------------------------------
+
+CLI::App* addTaylorCouette(CLI::App& app, Options& o) {
+  CLI::App* s = app.add_subcommand("taylorCouette", "wide-gap Taylor-Couette, inner cylinder rotating");
+  addComparison(s, o);
+  addCylinders(s, o);
+  return s;
+}
+
+int runTaylorCouette(const NessSunLaw& law, Options& o) {
+  if (!(o.Ro > o.Ri)) throw std::runtime_error("--Ro must exceed --Ri");
+  const TaylorCouetteProfile p(law, o.phi, o.Ri, o.Ro, o.omega);
+  std::printf("taylorCouette: phi %.4g, inner wall stress %.6g Pa, yield stress %.6g Pa, torque %.6g N (per m), sheared band to r = %.5g m (%.1f%% of the gap)\n",
+              o.phi, p.innerWallShearStress(), law.yieldStress(o.phi), p.torquePerLength(), p.bandEdge(),
+              100.0 * (p.bandEdge() - o.Ri) / (o.Ro - o.Ri));
+  o.cmp.radialComponent = 0;
+  return compare(o.cmp, [&](double r) { return p.velocity(r); }, p.innerWallShearStress(), law.material().rho, "r", 0);
+}
+
+// ---- pipe, pipeCurve -------------------------------------------------------
+
+CLI::App* addPipe(CLI::App& app, Options& o) {
+  CLI::App* s = app.add_subcommand("pipe", "pressure-driven pipe flow along x, wall at r = R (axisymmetric)");
+  addComparison(s, o);
+  s->add_option("--G", o.G, "kinematic pressure gradient [m/s^2]")->required()->check(CLI::PositiveNumber);
+  s->add_option("--R", o.R, "pipe radius [m]")->required()->check(CLI::PositiveNumber);
+  s->add_option("--foam-v", o.foamV, "OpenFOAM cell volumes (foamDictionary -value of V): Q = pi R^2 <U>_V");
+  s->add_option("--tol-q", o.tolQ, "fail above this relative flow-rate error");
+  return s;
+}
+
+int runPipe(const NessSunLaw& law, Options& o) {
+  const double R = o.R;
+  const PipeProfile p(law, o.phi, o.G, R);
+  const double Q = p.flowRate();
+  std::printf("pipe: phi %.4g, dp/dx %.6g Pa/m, flow rate %.6g m3/s, yield stress %.6g Pa, wall shear stress %.6g Pa, plug radius %.4g m (%.1f%% of R)\n",
+              o.phi, p.pressureGradient(), Q, law.yieldStress(o.phi), p.wallShearStress(), p.plugRadius(),
+              100.0 * p.plugRadius() / R);
+  describe(law, o.phi, p.shearRateAt(R), "at the wall");
+  o.cmp.axial = true;
+  int status = compare(o.cmp, [&](double r) { return p.velocity(r); }, p.wallShearStress(), law.material().rho, "r", 0);
+  if (!o.foamV.empty() && !o.cmp.foamU.empty()) {
+    const auto v = foamNumbers(fileText(o.foamV));
+    const auto u = foamComponent(fileText(o.cmp.foamU), 0);
+    if (v.size() != u.size()) throw std::runtime_error("--foam-v and --foam-u differ in length");
+    double vu = 0.0, vt = 0.0;
+    for (size_t i = 0; i < v.size(); ++i) vu += v[i] * u[i], vt += v[i];
+    const double qFoam = M_PI * R * R * vu / vt, err = std::fabs(qFoam - Q) / Q;
+    std::printf("flow rate: OpenFOAM %.6g m3/s, semi-analytic %.6g m3/s, relative error %.3e\n", qFoam, Q, err);
+    if (!withinTolerance("flow rate", err, o.tolQ) && status == 0) status = 1;
+  }
+  return status;
+}
+
+CLI::App* addPipeCurve(CLI::App& app, Options& o) {
+  CLI::App* s = app.add_subcommand("pipeCurve", "the pump curve: Delta p/L against Q in the pipe, one row per G");
+  addMaterial(s, o);
+  s->add_option("--R", o.R, "pipe radius [m]")->required()->check(CLI::PositiveNumber);
+  s->add_option("--G", o.Gs, "kinematic pressure gradients [m/s^2]")->required()->check(CLI::PositiveNumber);
+  s->add_option("--csv", o.curveCsv, "write G, dpdx, Q, wall shear stress, plug radius");
+  return s;
+}
+
+int runPipeCurve(const NessSunLaw& law, Options& o) {
+  Csv csv("G,dpdx,Q,tauWall,rPlug");
+  std::printf("pipeCurve: phi %.4g, R %.4g m, yield stress %.6g Pa\n%12s %14s %14s %12s\n", o.phi, o.R,
+              law.yieldStress(o.phi), "G [m/s2]", "dp/dx [Pa/m]", "Q [m3/s]", "rPlug/R");
+  for (double g : o.Gs) {
+    const PipeProfile p(law, o.phi, g, o.R);
+    csv.row({g, p.pressureGradient(), p.flowRate(), p.wallShearStress(), p.plugRadius()});
+    std::printf("%12.6g %14.6g %14.6g %12.4f\n", g, p.pressureGradient(), p.flowRate(), p.plugRadius() / o.R);
+  }
+  csv.write(o.curveCsv);
+  return 0;
+}
+
+// ---- channelMigration ------------------------------------------------------
+
+CLI::App* addChannelMigration(CLI::App& app, Options& o) {
+  CLI::App* s = app.add_subcommand("channelMigration",
+                                   "steady shear-induced migration in the channel (suspension balance model), --phi the mean");
+  addMigration(s, o);
+  CLI::Option* g = s->add_option("--G", o.G, "kinematic pressure gradient [m/s^2]")->check(CLI::PositiveNumber);
+  o.flowRateOption = s->add_option("--flow-rate", o.flowRate,
+                                   "instead of --G: the flow rate per unit depth [m^2/s] (a developing channel's "
+                                   "inflow), G found to carry it")
+                         ->check(CLI::PositiveNumber);
+  g->excludes(o.flowRateOption);
+  s->add_flag("--delivered", o.channelDelivered,
+              "--phi is the delivered (flow-weighted) solid fraction, a developing channel's inflow; default: the "
+              "mean over the gap, what a periodic channel holds");
+  s->add_option("--h", o.h, "channel half-width [m]")->required()->check(CLI::PositiveNumber);
+  return s;
+}
+
+int runChannelMigration(const NessSunLaw& law, Options& o) {
+  using Mean = ChannelMigrationProfile::Mean;
+  const Mean mean = o.channelDelivered ? Mean::Delivered : Mean::Area;
+  const double phi = o.phi, h = o.h;
+  if (o.flowRateOption->count() > 0) {
+    o.G = solveIncreasing([&](double g) { return ChannelMigrationProfile(law, phi, g, h, o.phiDilute, mean).flowRate(); },
+                          o.flowRate, 1e-3, 1e-3, "channelMigration: the pressure gradient of --flow-rate");
+    std::printf("channelMigration: G %.6g m/s2 carries the flow rate %.6g m2/s\n", o.G, o.flowRate);
+  } else if (!(o.G > 0)) {
+    throw std::runtime_error("channelMigration: give --G or --flow-rate");
+  }
+  const ChannelMigrationProfile p(law, phi, o.G, h, o.phiDilute, mean);
+  if (law.coefficients().normalStress.constant())
+    std::printf("channelMigration: mean phi %.4g, steady particle pressure P0 %.6g Pa, plug half-width %.4g m (%.1f%% of h)\n",
+                phi, p.pressure(), p.plugHalfWidth(), 100.0 * p.plugHalfWidth() / h);
+  else
+    std::printf("channelMigration: mean phi %.4g, particle pressure %.6g Pa in the plug, %.6g Pa at the walls "
+                "(the ratios vary with phi), plug half-width %.4g m (%.1f%% of h)\n",
+                phi, p.pressure(), p.pressure(0.0), p.plugHalfWidth(), 100.0 * p.plugHalfWidth() / h);
+  std::printf("  phi: centre %.5f, wall %.5f (phiC %.4g); U centre %.6g m/s\n", p.solidFraction(h),
+              p.solidFraction(0.0), law.coefficients().phiC, p.velocity(h));
+  describe(law, p.solidFraction(0.0), p.shearRateAt(h), "at the wall");
+  return compareMigration(o.cmp, o.foamPhi, o.tolPhi, "y", [&](double y) { return p.solidFraction(y); },
+                          [&](double y) { return p.velocity(y); });
+}
+
+// ---- taylorCouetteMigration ------------------------------------------------
+
+CLI::App* addTaylorCouetteMigration(CLI::App& app, Options& o) {
+  CLI::App* s = app.add_subcommand("taylorCouetteMigration",
+                                   "steady shear-induced migration in wide-gap Taylor-Couette (suspension balance model), --phi the mean");
+  addMigration(s, o);
+  addCylinders(s, o);
+  o.lambda2Option =
+      s->add_option("--lambda2", o.lambda2,
+                    "a constant gradient-direction normal stress ratio of the migration, (0, 2]; without it, the "
+                    "ratios of --coeffs' NessSunCoeffs (defaults: Morris & Boulay's 0.8, 0.5)")
+          ->check(CLI::Range(0.0, suspension::kLargestNormalStressRatio));
+  return s;
+}
+
+int runTaylorCouetteMigration(const NessSunLaw& law, Options& o) {
+  const double phi = o.phi, Ri = o.Ri, Ro = o.Ro;
+  // the profile refuses Ro <= Ri, naming them
+  const TaylorCouetteMigrationProfile p(law, phi, Ri, Ro, o.omega, o.phiDilute);
+  const NormalStressRatios& q = law.coefficients().normalStress;
+  const double phiC = law.coefficients().phiC;
+  if (q.constant())
+    std::printf("taylorCouetteMigration: mean phi %.4g, lambda2 %.4g: P(r) = %.6g Pa (r/Ri)^%.4g", phi, q.lambda2,
+                p.innerPressure(), (1.0 - q.lambda2) / q.lambda2);
+  else
+    std::printf("taylorCouetteMigration: mean phi %.4g, lambda2(phi) %.4g at phiC (%.4g at phi %.4g), "
+                "lambda3 %.4g at phiC: P %.6g Pa at Ri, %.6g Pa at Ro",
+                phi, q.lambda2, normalStressRatios(q, phiC, q.lambdaPhiMin).lambda2, q.lambdaPhiMin, q.lambda3,
+                p.pressure(Ri), p.pressure(Ro));
+  std::printf(", inner wall stress %.6g Pa, torque %.6g N (per m), sheared band to r = %.5g m (%.1f%% of the gap)\n",
+              p.innerWallShearStress(), p.torquePerLength(), p.bandEdge(), 100.0 * (p.bandEdge() - Ri) / (Ro - Ri));
+  std::printf("  phi: inner wall %.5f, outer wall %.5f (phiC %.4g)\n", p.solidFraction(Ri), p.solidFraction(Ro), phiC);
+  describe(law, p.solidFraction(Ri), p.shearRateAt(Ri), "at the inner wall");
+  o.cmp.radialComponent = 0;
+  return compareMigration(o.cmp, o.foamPhi, o.tolPhi, "r", [&](double r) { return p.solidFraction(r); },
+                          [&](double r) { return p.velocity(r); });
+}
+
+// ---- pipeMigration, pipeMigrationCurve -------------------------------------
+
+CLI::App* addPipeMigration(CLI::App& app, Options& o) {
+  CLI::App* s = app.add_subcommand("pipeMigration",
+                                   "steady shear-induced migration in the pipe (suspension balance model): the wall layer");
+  addMigration(s, o);
+  s->add_option("--G", o.G, "kinematic pressure gradient [m/s^2]")->required()->check(CLI::PositiveNumber);
+  s->add_option("--R", o.R, "pipe radius [m]")->required()->check(CLI::PositiveNumber);
+  s->add_flag("--delivered", o.delivered,
+              "--phi is the delivered (flow-weighted) solid fraction, as a pump delivers it; default: the area mean, "
+              "what a periodic pipe holds");
+  return s;
+}
+
+int runPipeMigration(const NessSunLaw& law, Options& o) {
+  using Mean = PipeMigrationProfile::Mean;
+  const double phi = o.phi, R = o.R;
+  const PipeMigrationProfile p(law, phi, o.G, R, o.delivered ? Mean::Delivered : Mean::Area, o.phiDilute);
+  std::printf("pipeMigration: %s phi %.4g (area mean %.5f, delivered %.5f), dp/dx %.6g Pa/m, flow rate %.6g m3/s, "
+              "plug radius %.4g m (%.1f%% of R)\n",
+              o.delivered ? "delivered" : "mean", phi, p.areaMeanSolidFraction(), p.deliveredSolidFraction(),
+              p.pressureGradient(), p.flowRate(), p.plugRadius(), 100.0 * p.plugRadius() / R);
+  std::printf("  phi: axis %.5f, wall %.5f (phiC %.4g); P at the plug edge %.6g Pa, at the wall %.6g Pa; "
+              "wall layer (phi below %.4g) %.4g m thick\n",
+              p.solidFraction(0.0), p.solidFraction(R), law.coefficients().phiC, p.edgePressure(), p.pressure(R), phi,
+              wallLayer(p, phi, R));
+  describe(law, p.solidFraction(R), p.shearRateAt(R), "at the wall");
+  o.cmp.axial = true;
+  return compareMigration(o.cmp, o.foamPhi, o.tolPhi, "r", [&](double r) { return p.solidFraction(r); },
+                          [&](double r) { return p.velocity(r); });
+}
+
+CLI::App* addPipeMigrationCurve(CLI::App& app, Options& o) {
+  CLI::App* s = app.add_subcommand("pipeMigrationCurve",
+                                   "the pump curve with the developed wall layer: Delta p/L against Q at the delivered "
+                                   "--phi, beside the uniform-phi curve, one row per G");
+  addMaterial(s, o);
+  s->add_option("--R", o.R, "pipe radius [m]")->required()->check(CLI::PositiveNumber);
+  s->add_option("--G", o.Gs, "kinematic pressure gradients [m/s^2]")->required()->check(CLI::PositiveNumber);
+  s->add_option("--csv", o.curveCsv, "write the rows (G, dpdx, Q, Q uniform, the uniform pressure gradient at Q, the layer)");
+  s->add_option("--phi-dilute", o.phiDilute, phiDiluteHelp)->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  return s;
+}
+
+int runPipeMigrationCurve(const NessSunLaw& law, Options& o) {
+  const double phi = o.phi, R = o.R;
+  Csv csv("G,dpdx,Q,Quniform,GuniformAtQ,pressureRatio,phiWall,layer,rPlug,phiAreaMean");
+  std::printf("pipeMigrationCurve: delivered phi %.4g, R %.4g m: the developed wall layer against uniform phi\n"
+              "%10s %12s %12s %12s %10s %9s %10s %8s %9s\n",
+              phi, R, "G [m/s2]", "dp/dx[Pa/m]", "Q [m3/s]", "Q uniform", "dp ratio", "phi wall", "layer [m]",
+              "rPlug/R", "phi held");
+  for (double g : o.Gs) {
+    const PipeMigrationProfile p(law, phi, g, R, PipeMigrationProfile::Mean::Delivered, o.phiDilute);
+    const double Q = p.flowRate(), Qu = PipeProfile(law, phi, g, R).flowRate();
+    // the uniform suspension's pressure gradient for the same flow rate
+    const double Gu = solveIncreasing([&](double x) { return PipeProfile(law, phi, x, R).flowRate(); }, Q, g, g,
+                                      "pipeMigrationCurve: the uniform pressure gradient");
+    const double layer = wallLayer(p, phi, R);
+    csv.row({g, p.pressureGradient(), Q, Qu, Gu, g / Gu, p.solidFraction(R), layer, p.plugRadius(),
+             p.areaMeanSolidFraction()});
+    std::printf("%10.4g %12.6g %12.6g %12.6g %10.4f %9.5f %10.4g %8.4f %9.5f\n", g, p.pressureGradient(), Q, Qu, g / Gu,
+                p.solidFraction(R), layer, p.plugRadius() / R, p.areaMeanSolidFraction());
+  }
+  std::printf("dp ratio: the pressure drop with the layer over the uniform suspension's at the same flow rate\n");
+  csv.write(o.curveCsv);
+  return 0;
+}
+
+// ---- slump -----------------------------------------------------------------
+
+CLI::App* addSlump(CLI::App& app, Options& o) {
+  CLI::App* s = app.add_subcommand("slump", "a cylinder released on a plate (axis along y): its shape at rest, spread and slump regimes");
+  addMaterial(s, o);
+  s->add_option("--R0", o.R0, "radius of the cylinder [m]")->required()->check(CLI::PositiveNumber);
+  s->add_option("--H0", o.H0, "height of the cylinder [m]")->required()->check(CLI::PositiveNumber);
+  s->add_option("--g", o.gravity, "gravity [m/s^2]")->check(CLI::PositiveNumber)->capture_default_str();
+  s->add_option("--foam-c", o.foamC, "OpenFOAM cell centres (foamDictionary -value of C)");
+  s->add_option("--foam-alpha", o.foamAlpha, "OpenFOAM's phase fraction of the suspension (foamDictionary -value)");
+  s->add_option("--csv", o.shapeCsv, "write r, OpenFOAM's height h(r) and the spread regime's");
+  s->add_option("--regime", o.regime, "the formula --tol applies to: spread (front radius) or slump (s/H0, von Mises)")
+      ->check(CLI::IsMember({"spread", "slump"}))
+      ->capture_default_str();
+  s->add_option("--tol", o.tolShape, "fail above this relative error of the --regime quantity");
+  s->add_option("--tol-volume", o.tolVolume, "fail when OpenFOAM's volume of the phase is further than this (relative) from the cylinder's");
+  return s;
+}
+
+int runSlump(const NessSunLaw& law, Options& o) {
+  const double phi = o.phi, H0 = o.H0;
+  const double tauY = law.yieldStress(phi);
+  if (!(tauY > 0)) throw std::runtime_error("no yield stress at this phi (phi <= phiC): nothing comes to rest");
+  const SlumpPrediction p(tauY, law.material().rho, o.gravity, o.R0, H0);
+  const double R = p.spreadRadius(), sMises = p.slump(std::sqrt(3.0)), sTresca = p.slump(2.0);
+  std::printf("slump: phi %.4g, yield stress %.6g Pa, rho %.6g kg/m3, volume %.6g m3, t = tau_y/(rho g H0) %.4g\n", phi,
+              tauY, law.material().rho, p.volume(), p.dimensionlessYieldStress());
+  std::printf("  spread regime: radius %.6g m, height at the axis %.6g m (h/R %.3f)\n", R, p.spreadHeight(0.0),
+              p.spreadHeight(0.0) / R);
+  std::printf("  slump regime: s/H0 %.6g (von Mises, sqrt(3) tau_y), %.6g (Tresca, Pashias' 2 tau_y)\n", sMises, sTresca);
+  if (o.foamC.empty() || o.foamAlpha.empty()) return 0;
+  const Shape s = measureShape(fileText(o.foamC), fileText(o.foamAlpha));
+  const double sFoam = 1.0 - s.axisHeight / H0;
+  const double errR = std::fabs(s.frontRadius - R) / R;
+  const double errS = sMises > 0 ? std::fabs(sFoam - sMises) / sMises : std::fabs(sFoam - sMises);
+  const double volumeChange = s.volume / p.volume() - 1.0;
+  std::printf("OpenFOAM: front radius %.6g m, height at the axis %.6g m, s/H0 %.6g, volume %.6g m3 (%+.2e of the cylinder's)\n",
+              s.frontRadius, s.axisHeight, sFoam, s.volume, volumeChange);
+  std::printf("spread radius: OpenFOAM %.6g m, formula %.6g m, relative error %.3e\n", s.frontRadius, R, errR);
+  std::printf("slump: OpenFOAM s/H0 %.6g, formula (von Mises) %.6g, relative error %.3e\n", sFoam, sMises, errS);
+  Csv csv("r,h_openfoam,h_spread");
+  for (size_t i = 0; i < s.r.size(); ++i) csv.row({s.r[i], s.h[i], p.spreadHeight(s.r[i])});
+  csv.write(o.shapeCsv);
+  const bool shapeOk = withinTolerance(o.regime == "spread" ? "spread radius" : "slump",
+                                       o.regime == "spread" ? errR : errS, o.tolShape);
+  const bool volumeOk = withinTolerance("volume", std::fabs(volumeChange), o.tolVolume);
+  return shapeOk && volumeOk ? 0 : 1;
+}
+
+// The law of --coeffs (rho as the model reads it: NessSunCoeffs', else the
+// enclosing dictionary's, the VOF phase's or the file's top level), with
+// taylorCouetteMigration's --lambda2 as a constant ratio where given
+NessSunLaw lawOf(const Options& o) {
+  const std::string& transport = fileText(o.coeffsFile);
+  const auto entries = foamEntries(transport, "NessSunCoeffs");
+  NessSunCoefficients coefficients = coefficientsFromEntries(entries);
+  if (o.lambda2Option && o.lambda2Option->count() > 0) {
+    if (!(o.lambda2 > 0.0)) throw std::runtime_error("--lambda2 must be > 0, got " + std::to_string(o.lambda2));
+    coefficients.normalStress = NormalStressRatios{};
+    coefficients.normalStress.lambda2 = o.lambda2;  // constant: lambda3 does not enter
+  }
+  return NessSunLaw(coefficients, materialFromEntries(entries, foamEntries(transport, o.phase),
+                                                      o.phase.empty() ? "the file" : o.phase));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Semi-analytic profiles of the Ness-Sun law for the tutorials' flows"};
   app.require_subcommand(1);
-  std::string coeffsFile, phase;
-  double phi = 0.0;
-  Comparison cmp;
-
-  // the material and its solid fraction, which every subcommand needs
-  auto material = [&](CLI::App* s) {
-    s->add_option("--coeffs", coeffsFile, "transportProperties as printed by foamDictionary -expand (its NessSunCoeffs are used)")
-        ->required()
-        ->check(CLI::ExistingFile);
-    s->add_option("--phi", phi, "uniform solid fraction [-]")->required()->check(CLI::Range(0.0, 1.0));
-    s->add_option("--phase", phase, "the VOF phase whose NessSunCoeffs these are: its rho is the law's where NessSunCoeffs has none");
+  Options o;
+  const std::vector<std::pair<CLI::App*, Run>> subcommands = {
+      {addChannel(app, o), runChannel},
+      {addCouette(app, o), runCouette},
+      {addTaylorCouette(app, o), runTaylorCouette},
+      {addPipe(app, o), runPipe},
+      {addPipeCurve(app, o), runPipeCurve},
+      {addChannelMigration(app, o), runChannelMigration},
+      {addTaylorCouetteMigration(app, o), runTaylorCouetteMigration},
+      {addPipeMigration(app, o), runPipeMigration},
+      {addPipeMigrationCurve(app, o), runPipeMigrationCurve},
+      {addSlump(app, o), runSlump},
   };
-  // and OpenFOAM's fields to compare with, for the profile subcommands
-  auto common = [&](CLI::App* s) {
-    material(s);
-    s->add_option("--foam-y", cmp.foamY, "OpenFOAM cell centres (foamDictionary -value of C)");
-    s->add_option("--foam-u", cmp.foamU, "OpenFOAM velocity (foamDictionary -value of U)");
-    s->add_option("--foam-tau", cmp.foamTau, "OpenFOAM wall shear stress on the wall patch");
-    s->add_option("--foam-nu", cmp.foamNu, "couette: OpenFOAM's nu field, for solvers without wallShearStress; tau = rho nu U/H");
-    s->add_option("--csv", cmp.csv, "write position, OpenFOAM and semi-analytic velocity");
-    s->add_option("--tol-u", cmp.tolU, "fail above this relative L2 velocity error");
-    s->add_option("--tol-tau", cmp.tolTau, "fail above this wall shear stress error");
-  };
-
-  double G = 0.0, h = 0.0, Uw = 0.0, H = 0.0, Ri = 0.0, Ro = 0.0, omega = 0.0;
-  CLI::App* ch = app.add_subcommand("channel", "plane Poiseuille flow, walls at y = 0 and 2h");
-  common(ch);
-  ch->add_option("--G", G, "kinematic pressure gradient [m/s^2]")->required()->check(CLI::PositiveNumber);
-  ch->add_option("--h", h, "channel half-width [m]")->required()->check(CLI::PositiveNumber);
-
-  CLI::App* co = app.add_subcommand("couette", "planar Couette flow, top wall at y = H moving at U");
-  common(co);
-  co->add_option("--U", Uw, "top wall speed [m/s]")->required()->check(CLI::PositiveNumber);
-  co->add_option("--H", H, "gap [m]")->required()->check(CLI::PositiveNumber);
-
-  CLI::App* tc = app.add_subcommand("taylorCouette", "wide-gap Taylor-Couette, inner cylinder rotating");
-  common(tc);
-  tc->add_option("--Ri", Ri, "inner radius [m]")->required()->check(CLI::PositiveNumber);
-  tc->add_option("--Ro", Ro, "outer radius [m]")->required()->check(CLI::PositiveNumber);
-  tc->add_option("--omega", omega, "inner angular velocity [rad/s]")->required()->check(CLI::PositiveNumber);
-
-  double R = 0.0, tolQ = -1.0;
-  std::string foamV;
-  CLI::App* pi = app.add_subcommand("pipe", "pressure-driven pipe flow along x, wall at r = R (axisymmetric)");
-  common(pi);
-  pi->add_option("--G", G, "kinematic pressure gradient [m/s^2]")->required()->check(CLI::PositiveNumber);
-  pi->add_option("--R", R, "pipe radius [m]")->required()->check(CLI::PositiveNumber);
-  pi->add_option("--foam-v", foamV, "OpenFOAM cell volumes (foamDictionary -value of V): Q = pi R^2 <U>_V");
-  pi->add_option("--tol-q", tolQ, "fail above this relative flow-rate error");
-
-  std::vector<double> Gs;
-  std::string curveCsv;
-  CLI::App* pc = app.add_subcommand("pipeCurve", "the pump curve: Delta p/L against Q in the pipe, one row per G");
-  material(pc);
-  pc->add_option("--R", R, "pipe radius [m]")->required()->check(CLI::PositiveNumber);
-  pc->add_option("--G", Gs, "kinematic pressure gradients [m/s^2]")->required()->check(CLI::PositiveNumber);
-  pc->add_option("--csv", curveCsv, "write G, dpdx, Q, wall shear stress, plug radius");
-
-  std::string foamPhi;
-  double tolPhi = -1.0;
-  CLI::App* mi = app.add_subcommand("channelMigration",
-                                    "steady shear-induced migration in the channel (suspension balance model), --phi the mean");
-  common(mi);
-  CLI::Option* miG = mi->add_option("--G", G, "kinematic pressure gradient [m/s^2]")->check(CLI::PositiveNumber);
-  double flowRate = 0.0;
-  CLI::Option* miQ = mi->add_option("--flow-rate", flowRate,
-                                    "instead of --G: the flow rate per unit depth [m^2/s] (a developing channel's "
-                                    "inflow), G found to carry it")
-                         ->check(CLI::PositiveNumber);
-  miG->excludes(miQ);
-  bool channelDelivered = false;
-  mi->add_flag("--delivered", channelDelivered,
-               "--phi is the delivered (flow-weighted) solid fraction, a developing channel's inflow; default: the "
-               "mean over the gap, what a periodic channel holds");
-  mi->add_option("--h", h, "channel half-width [m]")->required()->check(CLI::PositiveNumber);
-  mi->add_option("--foam-phi", foamPhi, "OpenFOAM solid fraction (foamDictionary -value of the phi field)");
-  mi->add_option("--tol-phi", tolPhi, "fail above this relative L2 solid fraction error");
-  double phiDilute = suspension::kDefaultPhiDilute;
-  const char* phiDiluteHelp = "the migration's phiDilute: below it its P goes to zero with phi, [0, phiC)";
-  mi->add_option("--phi-dilute", phiDilute, phiDiluteHelp)->check(CLI::Range(0.0, 1.0))->capture_default_str();
-
-  double lambda2 = 0.8;
-  CLI::App* tm = app.add_subcommand("taylorCouetteMigration",
-                                    "steady shear-induced migration in wide-gap Taylor-Couette (suspension balance model), --phi the mean");
-  common(tm);
-  tm->add_option("--Ri", Ri, "inner radius [m]")->required()->check(CLI::PositiveNumber);
-  tm->add_option("--Ro", Ro, "outer radius [m]")->required()->check(CLI::PositiveNumber);
-  tm->add_option("--omega", omega, "inner angular velocity [rad/s]")->required()->check(CLI::PositiveNumber);
-  CLI::Option* lambda2Option =
-      tm->add_option("--lambda2", lambda2,
-                     "a constant gradient-direction normal stress ratio of the migration, (0, 2]; without it, the "
-                     "ratios of --coeffs' NessSunCoeffs (defaults: Morris & Boulay's 0.8, 0.5)")
-          ->check(CLI::Range(0.0, suspension::kLargestNormalStressRatio));
-  tm->add_option("--foam-phi", foamPhi, "OpenFOAM solid fraction (foamDictionary -value of the phi field)");
-  tm->add_option("--tol-phi", tolPhi, "fail above this relative L2 solid fraction error");
-  tm->add_option("--phi-dilute", phiDilute, phiDiluteHelp)->check(CLI::Range(0.0, 1.0))->capture_default_str();
-
-  bool delivered = false;
-  CLI::App* pm = app.add_subcommand("pipeMigration",
-                                    "steady shear-induced migration in the pipe (suspension balance model): the wall layer");
-  common(pm);
-  pm->add_option("--G", G, "kinematic pressure gradient [m/s^2]")->required()->check(CLI::PositiveNumber);
-  pm->add_option("--R", R, "pipe radius [m]")->required()->check(CLI::PositiveNumber);
-  pm->add_flag("--delivered", delivered,
-               "--phi is the delivered (flow-weighted) solid fraction, as a pump delivers it; default: the area mean, "
-               "what a periodic pipe holds");
-  pm->add_option("--foam-phi", foamPhi, "OpenFOAM solid fraction (foamDictionary -value of the phi field)");
-  pm->add_option("--tol-phi", tolPhi, "fail above this relative L2 solid fraction error");
-  pm->add_option("--phi-dilute", phiDilute, phiDiluteHelp)->check(CLI::Range(0.0, 1.0))->capture_default_str();
-
-  CLI::App* pmc = app.add_subcommand("pipeMigrationCurve",
-                                     "the pump curve with the developed wall layer: Delta p/L against Q at the delivered "
-                                     "--phi, beside the uniform-phi curve, one row per G");
-  material(pmc);
-  pmc->add_option("--R", R, "pipe radius [m]")->required()->check(CLI::PositiveNumber);
-  pmc->add_option("--G", Gs, "kinematic pressure gradients [m/s^2]")->required()->check(CLI::PositiveNumber);
-  pmc->add_option("--csv", curveCsv, "write the rows (G, dpdx, Q, Q uniform, the uniform pressure gradient at Q, the layer)");
-  pmc->add_option("--phi-dilute", phiDilute, phiDiluteHelp)->check(CLI::Range(0.0, 1.0))->capture_default_str();
-
-  double R0 = 0.0, H0 = 0.0, gravity = 9.81, tolShape = -1.0, tolVolume = -1.0;
-  std::string foamC, foamAlpha, shapeCsv, regime = "spread";
-  CLI::App* sl = app.add_subcommand("slump", "a cylinder released on a plate (axis along y): its shape at rest, spread and slump regimes");
-  material(sl);
-  sl->add_option("--R0", R0, "radius of the cylinder [m]")->required()->check(CLI::PositiveNumber);
-  sl->add_option("--H0", H0, "height of the cylinder [m]")->required()->check(CLI::PositiveNumber);
-  sl->add_option("--g", gravity, "gravity [m/s^2]")->check(CLI::PositiveNumber)->capture_default_str();
-  sl->add_option("--foam-c", foamC, "OpenFOAM cell centres (foamDictionary -value of C)");
-  sl->add_option("--foam-alpha", foamAlpha, "OpenFOAM's phase fraction of the suspension (foamDictionary -value)");
-  sl->add_option("--csv", shapeCsv, "write r, OpenFOAM's height h(r) and the spread regime's");
-  sl->add_option("--regime", regime, "the formula --tol applies to: spread (front radius) or slump (s/H0, von Mises)")
-      ->check(CLI::IsMember({"spread", "slump"}))
-      ->capture_default_str();
-  sl->add_option("--tol", tolShape, "fail above this relative error of the --regime quantity");
-  sl->add_option("--tol-volume", tolVolume, "fail when OpenFOAM's volume of the phase is further than this (relative) from the cylinder's");
-
   CLI11_PARSE(app, argc, argv);
-
   try {
-    const std::string& transport = fileText(coeffsFile);
-    const auto entries = foamEntries(transport, "NessSunCoeffs");
-    // rho as the model reads it: NessSunCoeffs', else the enclosing
-    // dictionary's (the VOF phase's, or the file's top level)
-    NessSunCoefficients coefficients = coefficientsFromEntries(entries);
-    if (tm->parsed() && lambda2Option->count() > 0) {
-      if (!(lambda2 > 0.0)) throw std::runtime_error("--lambda2 must be > 0, got " + std::to_string(lambda2));
-      coefficients.normalStress = NormalStressRatios{};
-      coefficients.normalStress.lambda2 = lambda2;  // constant: lambda3 does not enter
-    }
-    const NessSunLaw law(coefficients,
-                         materialFromEntries(entries, foamEntries(transport, phase),
-                                             phase.empty() ? "the file" : phase));
-    const double rho = law.material().rho;
-
-    if (ch->parsed()) {
-      const ChannelProfile p(law, phi, G, h);
-      std::printf("channel: phi %.4g, yield stress %.6g Pa, wall shear stress %.6g Pa, plug half-width %.4g m (%.1f%% of h)\n",
-                  phi, law.yieldStress(phi), p.wallShearStress(), p.plugHalfWidth(),
-                  100.0 * p.plugHalfWidth() / h);
-      describe(law, phi, p.shearRateAt(h), "at the wall");
-      return compare(cmp, [&](double y) { return p.velocity(y); }, p.wallShearStress(), rho, "y", 0);
-    }
-    if (pi->parsed()) {
-      const PipeProfile p(law, phi, G, R);
-      const double Q = p.flowRate();
-      std::printf("pipe: phi %.4g, dp/dx %.6g Pa/m, flow rate %.6g m3/s, yield stress %.6g Pa, wall shear stress %.6g Pa, plug radius %.4g m (%.1f%% of R)\n",
-                  phi, p.pressureGradient(), Q, law.yieldStress(phi), p.wallShearStress(),
-                  p.plugRadius(), 100.0 * p.plugRadius() / R);
-      describe(law, phi, p.shearRateAt(R), "at the wall");
-      cmp.axial = true;
-      int status = compare(cmp, [&](double r) { return p.velocity(r); }, p.wallShearStress(), rho, "r", 0);
-      if (!foamV.empty() && !cmp.foamU.empty()) {
-        const auto v = foamNumbers(fileText(foamV));
-        const auto u = foamComponent(fileText(cmp.foamU), 0);
-        if (v.size() != u.size()) throw std::runtime_error("--foam-v and --foam-u differ in length");
-        double vu = 0.0, vt = 0.0;
-        for (size_t i = 0; i < v.size(); ++i) vu += v[i] * u[i], vt += v[i];
-        const double qFoam = M_PI * R * R * vu / vt, err = std::fabs(qFoam - Q) / Q;
-        std::printf("flow rate: OpenFOAM %.6g m3/s, semi-analytic %.6g m3/s, relative error %.3e\n", qFoam, Q, err);
-        if (!withinTolerance("flow rate", err, tolQ) && status == 0) status = 1;
-      }
-      return status;
-    }
-    if (pc->parsed()) {
-      Csv csv("G,dpdx,Q,tauWall,rPlug");
-      std::printf("pipeCurve: phi %.4g, R %.4g m, yield stress %.6g Pa\n%12s %14s %14s %12s\n", phi, R,
-                  law.yieldStress(phi), "G [m/s2]", "dp/dx [Pa/m]", "Q [m3/s]", "rPlug/R");
-      for (double g : Gs) {
-        const PipeProfile p(law, phi, g, R);
-        csv.row({g, p.pressureGradient(), p.flowRate(), p.wallShearStress(), p.plugRadius()});
-        std::printf("%12.6g %14.6g %14.6g %12.4f\n", g, p.pressureGradient(), p.flowRate(), p.plugRadius() / R);
-      }
-      csv.write(curveCsv);
-      return 0;
-    }
-    if (mi->parsed()) {
-      using Mean = ChannelMigrationProfile::Mean;
-      const Mean mean = channelDelivered ? Mean::Delivered : Mean::Area;
-      if (miQ->count() > 0) {
-        G = solveIncreasing([&](double g) { return ChannelMigrationProfile(law, phi, g, h, phiDilute, mean).flowRate(); },
-                            flowRate, 1e-3, 1e-3, "channelMigration: the pressure gradient of --flow-rate");
-        std::printf("channelMigration: G %.6g m/s2 carries the flow rate %.6g m2/s\n", G, flowRate);
-      } else if (!(G > 0)) {
-        throw std::runtime_error("channelMigration: give --G or --flow-rate");
-      }
-      const ChannelMigrationProfile p(law, phi, G, h, phiDilute, mean);
-      if (law.coefficients().normalStress.constant())
-        std::printf("channelMigration: mean phi %.4g, steady particle pressure P0 %.6g Pa, plug half-width %.4g m (%.1f%% of h)\n",
-                    phi, p.pressure(), p.plugHalfWidth(), 100.0 * p.plugHalfWidth() / h);
-      else
-        std::printf("channelMigration: mean phi %.4g, particle pressure %.6g Pa in the plug, %.6g Pa at the walls "
-                    "(the ratios vary with phi), plug half-width %.4g m (%.1f%% of h)\n",
-                    phi, p.pressure(), p.pressure(0.0), p.plugHalfWidth(), 100.0 * p.plugHalfWidth() / h);
-      std::printf("  phi: centre %.5f, wall %.5f (phiC %.4g); U centre %.6g m/s\n", p.solidFraction(h),
-                  p.solidFraction(0.0), law.coefficients().phiC, p.velocity(h));
-      describe(law, p.solidFraction(0.0), p.shearRateAt(h), "at the wall");
-      return compareMigration(cmp, foamPhi, tolPhi, "y", [&](double y) { return p.solidFraction(y); },
-                              [&](double y) { return p.velocity(y); });
-    }
-    if (pm->parsed()) {
-      using Mean = PipeMigrationProfile::Mean;
-      const PipeMigrationProfile p(law, phi, G, R, delivered ? Mean::Delivered : Mean::Area, phiDilute);
-      std::printf("pipeMigration: %s phi %.4g (area mean %.5f, delivered %.5f), dp/dx %.6g Pa/m, flow rate %.6g m3/s, "
-                  "plug radius %.4g m (%.1f%% of R)\n",
-                  delivered ? "delivered" : "mean", phi, p.areaMeanSolidFraction(), p.deliveredSolidFraction(),
-                  p.pressureGradient(), p.flowRate(), p.plugRadius(), 100.0 * p.plugRadius() / R);
-      std::printf("  phi: axis %.5f, wall %.5f (phiC %.4g); P at the plug edge %.6g Pa, at the wall %.6g Pa; "
-                  "wall layer (phi below %.4g) %.4g m thick\n",
-                  p.solidFraction(0.0), p.solidFraction(R), law.coefficients().phiC, p.edgePressure(), p.pressure(R),
-                  phi, wallLayer(p, phi, R));
-      describe(law, p.solidFraction(R), p.shearRateAt(R), "at the wall");
-      cmp.axial = true;
-      return compareMigration(cmp, foamPhi, tolPhi, "r", [&](double r) { return p.solidFraction(r); },
-                              [&](double r) { return p.velocity(r); });
-    }
-    if (pmc->parsed()) {
-      Csv csv("G,dpdx,Q,Quniform,GuniformAtQ,pressureRatio,phiWall,layer,rPlug,phiAreaMean");
-      std::printf("pipeMigrationCurve: delivered phi %.4g, R %.4g m: the developed wall layer against uniform phi\n"
-                  "%10s %12s %12s %12s %10s %9s %10s %8s %9s\n",
-                  phi, R, "G [m/s2]", "dp/dx[Pa/m]", "Q [m3/s]", "Q uniform", "dp ratio", "phi wall", "layer [m]",
-                  "rPlug/R", "phi held");
-      for (double g : Gs) {
-        const PipeMigrationProfile p(law, phi, g, R, PipeMigrationProfile::Mean::Delivered, phiDilute);
-        const double Q = p.flowRate(), Qu = PipeProfile(law, phi, g, R).flowRate();
-        // the uniform suspension's pressure gradient for the same flow rate
-        const double Gu = solveIncreasing([&](double x) { return PipeProfile(law, phi, x, R).flowRate(); }, Q, g, g,
-                                          "pipeMigrationCurve: the uniform pressure gradient");
-        const double layer = wallLayer(p, phi, R);
-        csv.row({g, p.pressureGradient(), Q, Qu, Gu, g / Gu, p.solidFraction(R), layer, p.plugRadius(),
-                 p.areaMeanSolidFraction()});
-        std::printf("%10.4g %12.6g %12.6g %12.6g %10.4f %9.5f %10.4g %8.4f %9.5f\n", g, p.pressureGradient(), Q, Qu,
-                    g / Gu, p.solidFraction(R), layer, p.plugRadius() / R, p.areaMeanSolidFraction());
-      }
-      std::printf("dp ratio: the pressure drop with the layer over the uniform suspension's at the same flow rate\n");
-      csv.write(curveCsv);
-      return 0;
-    }
-    if (tm->parsed()) {
-      // the profile refuses Ro <= Ri, naming them
-      const TaylorCouetteMigrationProfile p(law, phi, Ri, Ro, omega, phiDilute);
-      const NormalStressRatios& q = law.coefficients().normalStress;
-      const double phiC = law.coefficients().phiC;
-      if (q.constant())
-        std::printf("taylorCouetteMigration: mean phi %.4g, lambda2 %.4g: P(r) = %.6g Pa (r/Ri)^%.4g",
-                    phi, q.lambda2, p.innerPressure(), (1.0 - q.lambda2) / q.lambda2);
-      else
-        std::printf("taylorCouetteMigration: mean phi %.4g, lambda2(phi) %.4g at phiC (%.4g at phi %.4g), "
-                    "lambda3 %.4g at phiC: P %.6g Pa at Ri, %.6g Pa at Ro",
-                    phi, q.lambda2, normalStressRatios(q, phiC, q.lambdaPhiMin).lambda2, q.lambdaPhiMin, q.lambda3,
-                    p.pressure(Ri), p.pressure(Ro));
-      std::printf(", inner wall stress %.6g Pa, torque %.6g N (per m), sheared band to r = %.5g m (%.1f%% of the gap)\n",
-                  p.innerWallShearStress(), p.torquePerLength(), p.bandEdge(), 100.0 * (p.bandEdge() - Ri) / (Ro - Ri));
-      std::printf("  phi: inner wall %.5f, outer wall %.5f (phiC %.4g)\n", p.solidFraction(Ri),
-                  p.solidFraction(Ro), law.coefficients().phiC);
-      describe(law, p.solidFraction(Ri), p.shearRateAt(Ri), "at the inner wall");
-      cmp.radialComponent = 0;
-      return compareMigration(cmp, foamPhi, tolPhi, "r", [&](double r) { return p.solidFraction(r); },
-                              [&](double r) { return p.velocity(r); });
-    }
-    if (sl->parsed()) {
-      const double tauY = law.yieldStress(phi);
-      if (!(tauY > 0)) throw std::runtime_error("no yield stress at this phi (phi <= phiC): nothing comes to rest");
-      const SlumpPrediction p(tauY, rho, gravity, R0, H0);
-      const double R = p.spreadRadius(), sMises = p.slump(std::sqrt(3.0)), sTresca = p.slump(2.0);
-      std::printf("slump: phi %.4g, yield stress %.6g Pa, rho %.6g kg/m3, volume %.6g m3, t = tau_y/(rho g H0) %.4g\n",
-                  phi, tauY, rho, p.volume(), p.dimensionlessYieldStress());
-      std::printf("  spread regime: radius %.6g m, height at the axis %.6g m (h/R %.3f)\n", R,
-                  p.spreadHeight(0.0), p.spreadHeight(0.0) / R);
-      std::printf("  slump regime: s/H0 %.6g (von Mises, sqrt(3) tau_y), %.6g (Tresca, Pashias' 2 tau_y)\n",
-                  sMises, sTresca);
-      if (foamC.empty() || foamAlpha.empty()) return 0;
-      const Shape s = measureShape(fileText(foamC), fileText(foamAlpha));
-      const double sFoam = 1.0 - s.axisHeight / H0;
-      const double errR = std::fabs(s.frontRadius - R) / R;
-      const double errS = sMises > 0 ? std::fabs(sFoam - sMises) / sMises : std::fabs(sFoam - sMises);
-      const double volumeChange = s.volume / p.volume() - 1.0;
-      std::printf("OpenFOAM: front radius %.6g m, height at the axis %.6g m, s/H0 %.6g, volume %.6g m3 (%+.2e of the cylinder's)\n",
-                  s.frontRadius, s.axisHeight, sFoam, s.volume, volumeChange);
-      std::printf("spread radius: OpenFOAM %.6g m, formula %.6g m, relative error %.3e\n", s.frontRadius, R, errR);
-      std::printf("slump: OpenFOAM s/H0 %.6g, formula (von Mises) %.6g, relative error %.3e\n", sFoam, sMises, errS);
-      Csv csv("r,h_openfoam,h_spread");
-      for (size_t i = 0; i < s.r.size(); ++i) csv.row({s.r[i], s.h[i], p.spreadHeight(s.r[i])});
-      csv.write(shapeCsv);
-      const bool shapeOk = withinTolerance(regime == "spread" ? "spread radius" : "slump",
-                                           regime == "spread" ? errR : errS, tolShape);
-      const bool volumeOk = withinTolerance("volume", std::fabs(volumeChange), tolVolume);
-      return shapeOk && volumeOk ? 0 : 1;
-    }
-    if (co->parsed()) {
-      const double gd = Uw / H;
-      const double tau = law.shearStress(phi, gd);
-      std::printf("couette: phi %.4g, shear stress %.6g Pa (yield stress %.6g Pa)\n", phi, tau,
-                  law.yieldStress(phi));
-      describe(law, phi, gd, "everywhere");
-      if (!cmp.foamNu.empty()) {
-        // uniform stress: tau = rho nu gammaDot in every cell
-        const std::vector<double> nu = foamNumbers(fileText(cmp.foamNu));
-        double worst = 0.0;
-        for (double v : nu) worst = std::max(worst, std::fabs(rho * v * gd - tau) / tau);
-        std::printf("shear stress rho nu U/H: worst relative error %.3e over %zu cells\n", worst, nu.size());
-        if (!withinTolerance("shear stress", worst, cmp.tolTau)) return 1;
-      }
-      return compare(cmp, [&](double y) { return gd * y; }, tau, rho, "y", 0);
-    }
-    if (tc->parsed()) {
-      if (!(Ro > Ri)) throw std::runtime_error("--Ro must exceed --Ri");
-      const TaylorCouetteProfile p(law, phi, Ri, Ro, omega);
-      std::printf("taylorCouette: phi %.4g, inner wall stress %.6g Pa, yield stress %.6g Pa, torque %.6g N (per m), sheared band to r = %.5g m (%.1f%% of the gap)\n",
-                  phi, p.innerWallShearStress(), law.yieldStress(phi), p.torquePerLength(),
-                  p.bandEdge(), 100.0 * (p.bandEdge() - Ri) / (Ro - Ri));
-      cmp.radialComponent = 0;
-      return compare(cmp, [&](double r) { return p.velocity(r); }, p.innerWallShearStress(), rho,
-                     "r", 0);
-    }
+    const NessSunLaw law = lawOf(o);
+    for (const auto& [command, run] : subcommands)
+      if (command->parsed()) return run(law, o);
   } catch (const std::exception& e) {
     std::cerr << "suspensionProfiles: " << e.what() << "\n";
     return 2;
