@@ -80,6 +80,9 @@ add_test(NAME demShear.coeffs.getsTheFilesValues
          COMMAND sh -c "test \"$($0 coeffs --coeffs $1 --get phiC,alphaK,mu0 | tr '\\n' ' ')\" = '0.58 0.3 0.38 '" ${ds} ${in}/phiC058.coeffs)
 add_test(NAME demShear.badInput.coeffsUnknownKey
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expectError "unknown coefficient phiMax" ${ds} coeffs --coeffs ${in}/phiC058.coeffs --get phiMax)
+# verify --csv: the law's sigma and P at each point (literal values of an
+# independent transcription) and model/data - 1 (by hand)
+add_test(NAME demShear.verify.csv COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkVerifyCsv ${ds} ${in}/literalPoints.csv)
 # fit and verify on dimensional (rheometer) data: fitted back, written,
 # verified; a table and data at once refused
 add_test(NAME demShear.fit.rheometerRoundTrip

@@ -14,6 +14,7 @@
 #include "calibration/RheometerData.hpp"
 #include "io/CoefficientsFile.hpp"
 #include "io/Config.hpp"
+#include "io/Files.hpp"
 
 namespace demShear {
 
@@ -181,6 +182,7 @@ CLI::App* VerifyCommand::add(CLI::App& app) {
   verify->add_option("--ratio-st-max", ratioStMax, "largest Stokes number of the points whose ratios are checked")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  verify->add_option("--csv", csv, std::string("also write the comparison, a row per point: ") + kVerifyColumns);
   return verify;
 }
 
@@ -200,10 +202,15 @@ int VerifyCommand::execute() const {
   }
   double worst = 0.0;
   std::map<std::string, double> byRegime;
+  std::ostringstream rows;
+  rows.precision(10);
+  rows << kVerifyColumns << "\n";
   std::printf("  %-8s %-10s %-10s %-13s %10s %10s\n", "phi", "gammaHat", "etaHat", "regime", "sigma err", "P err");
   for (const FlowPoint& p : data) {
     const auto s = suspension::evaluateNessSun(c, p.phi, p.gammaDotHat, p.etaHat);
     const double es = s.sigmaHat / p.sigma - 1.0, ep = s.PHat / p.P - 1.0;
+    rows << p.phi << "," << p.gammaDotHat << "," << p.etaHat << "," << suspension::name(s.regime) << ","
+         << s.sigmaHat << "," << s.PHat << "," << es << "," << ep << "\n";
     const double e = std::isnan(ep) ? std::fabs(es) : std::max(std::fabs(es), std::fabs(ep));  // no P: sigma
     worst = std::max(worst, e);
     double& r = byRegime[suspension::name(s.regime)];
@@ -212,6 +219,7 @@ int VerifyCommand::execute() const {
                 suspension::name(s.regime), es, ep, e > tolerance ? "  <- above tolerance" : "");
   }
   for (const auto& [reg, e] : byRegime) std::printf("  regime %-13s largest error %.3f\n", reg.c_str(), e);
+  if (!csv.empty()) writeAtomically(csv, [&](std::ostream& o) { o << rows.str(); });
   worst = std::max(worst, verifyRatios(data, c));
   std::printf("demShear verify: largest error %.3f, tolerance %.3f: %s\n", worst, tolerance,
               worst <= tolerance ? "PASS" : "FAIL");

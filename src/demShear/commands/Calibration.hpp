@@ -43,9 +43,13 @@ struct FitCommand {
   RatioFitResult fitRatios(const std::vector<FlowPoint>& data, const suspension::NessSunCoefficients& c) const;
 };
 
+/// The columns of verify --csv: the point, the law's regime and its
+/// dimensionless sigma and P there, and model/data - 1 of each
+inline constexpr const char* kVerifyColumns = "phi,gammaDotHat,etaHat,regime,sigmaHat_law,PHat_law,sigma_err,P_err";
+
 struct VerifyCommand {
   DataSource source;
-  std::string coeffFile;
+  std::string coeffFile, csv;
   double tolerance = 0.25;
   double ratioStMax;
 
