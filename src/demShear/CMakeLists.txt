@@ -16,6 +16,8 @@ add_library(demShearCore STATIC
   commands/Microstructure.cpp
   physics/ForceField.cpp
   io/Config.cpp
+  io/Results.cpp
+  io/Checkpoint.cpp
   Ranks.cpp)
 target_include_directories(demShearCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(demShearCore PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json

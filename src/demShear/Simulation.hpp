@@ -1,6 +1,7 @@
 // One simple-shear run: state, physics, sampling, checkpoints, output.
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,7 @@ class Simulation {
  private:
   /// The state a checkpoint holds, each field once, in the file's order:
   /// io is a writer (Self = const Simulation) or a reader (Self = Simulation)
+  /// (io/Checkpoint.cpp)
   template <class Self, class IO>
   static void visitCheckpoint(Self& s, IO& io);
   void sample();
@@ -65,9 +67,25 @@ class Simulation {
   /// Refuse a strain that takes more steps than any run could
   void checkStepCount() const;
   void configureList();
-  void writeSnapshot(const std::string& path) const;
   /// The correlation of the window that just ended (eq. 5), added to the sums
   void closeCorrelationWindow();
+
+  // Output (io/Results.cpp): writeResults' steps
+  using Steady = std::vector<const Sample*>;
+  void writeSnapshot(const std::string& path) const;
+  void writeTimeseries() const;
+  /// the run's settings and size, summary.json's first keys
+  nlohmann::json runDescription() const;
+  /// the stresses, normal stress differences and ratios, dissipation, fabric
+  void addStressSummary(nlohmann::json& j, const Steady& steady) const;
+  /// eq. 5's correlation length (and correlation.csv)
+  void addCorrelationSummary(nlohmann::json& j) const;
+  /// Section IV's second harmonics of the angular distributions
+  void addRadialSummary(nlohmann::json& j, const Steady& steady) const;
+  /// Fig. 4's distributions, radial.csv
+  void writeRadialCsv(const Steady& steady) const;
+  /// the power the shear puts in, per volume, in a sample
+  double powerIn(const Sample& s) const;
 
   RunConfig cfg_;
   Particles p_;
