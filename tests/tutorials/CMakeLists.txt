@@ -35,7 +35,7 @@ add_test(NAME tutorials.slumpFlow.spread COMMAND ${run} slumpFlow spread -refine
 # measured/slumpSteps.csv; at 1 ms with one, the old default, it is 1.9% short
 # and at 50 ms with one 2.5% long: this test fails on both)
 add_test(NAME tutorials.slumpFlow.slump
-         COMMAND sh -c "ref=$(awk -F, '$1 == 0.00025 && $2 == 1 { print $8 }' $1) && exec $0 slumpFlow slump -refine 0.5 -tol 5e-2 -tol-rest 1e-2 -tol-volume 1e-4 -reference $ref -tol-reference 1e-2"
+         COMMAND sh -c "ref=$(awk -F, '$1 == 0.5 && $2 == 0.00025 && $3 == 1 { print $9 }' $1) && exec $0 slumpFlow slump -refine 0.5 -tol 5e-2 -tol-rest 1e-2 -tol-volume 1e-4 -reference $ref -tol-reference 1e-2"
                  ${run} ${PROJECT_SOURCE_DIR}/tutorials/slumpFlow/measured/slumpSteps.csv)
 # planar Couette: the profile is exact on any mesh; the wall shear stress is
 # sigma_xy(phi, U/H) of the law, computed by OpenFOAM's wallShearStress
