@@ -28,14 +28,16 @@ add_test(NAME tutorials.pipe.parallel COMMAND ${run} pipe phi60 -G 80 -cells 40 
 # front radius against Roussel & Coussot's (-4.7% there, see
 # tutorials/slumpFlow's mesh table), and the suspension's volume kept
 add_test(NAME tutorials.slumpFlow.spread COMMAND ${run} slumpFlow spread -refine 0.5 -endTime 60 -tol 6e-2 -tol-volume 1e-4)
-# slump variant (t = 0.118) on the coarse mesh (4 mm) for 6 s at its default
-# steps (50 ms, 30 outer correctors): its slump against Pashias' (von Mises),
-# the column at rest over its last second, and the slump within 1% of the
-# same run at 0.25 ms steps with one outer corrector (the small-step limit of
-# measured/slumpSteps.csv; at 1 ms with one, the old default, it is 1.9% short
-# and at 50 ms with one 2.5% long: this test fails on both)
-add_test(NAME tutorials.slumpFlow.slump
-         COMMAND sh -c "ref=$(awk -F, '$1 == 0.5 && $2 == 0.00025 && $3 == 1 { print $9 }' $1) && exec $0 slumpFlow slump -refine 0.5 -tol 5e-2 -tol-rest 1e-2 -tol-volume 1e-4 -reference $ref -tol-reference 1e-2"
+# slump variant (t = 0.118) on the coarse mesh (4 mm) for 6 s at its 1 ms
+# steps: its slump against Pashias' (von Mises; -3.9% there, -1.8% on the
+# default mesh, see tutorials/slumpFlow's tables), the column at rest over its
+# last second (0.4% there; at 50 ms steps it is still collapsing)
+add_test(NAME tutorials.slumpFlow.slump COMMAND ${run} slumpFlow slump -refine 0.5 -tol 5e-2 -tol-rest 1e-2 -tol-volume 1e-4)
+# the same at 50 ms steps with 30 outer correctors: the slump within 1% of
+# the 0.25 ms run's (the small-step limit, measured/slumpSteps.csv); with one
+# corrector it is 1.9% short at 1 ms and still sinking at 50 ms (run)
+add_test(NAME tutorials.slumpFlow.slumpLongSteps
+         COMMAND sh -c "ref=$(awk -F, '$1 == 0.5 && $2 == 0.00025 && $3 == 1 { print $9 }' $1) && exec $0 slumpFlow slump -refine 0.5 -maxDeltaT 0.05 -outer 30 -tol-rest 1e-2 -tol-volume 1e-4 -reference $ref -tol-reference 1e-2"
                  ${run} ${PROJECT_SOURCE_DIR}/tutorials/slumpFlow/measured/slumpSteps.csv)
 # planar Couette: the profile is exact on any mesh; the wall shear stress is
 # sigma_xy(phi, U/H) of the law, computed by OpenFOAM's wallShearStress
