@@ -3,18 +3,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iostream>
-#include <nlohmann/json.hpp>
-#include <sstream>
-#include <stdexcept>
 #include <unistd.h>
 
-#include "analysis/BlockAverage.hpp"
 #include "analysis/Correlation.hpp"
-#include "analysis/Microstructure.hpp"
 #include "io/Files.hpp"
 #include "state/Initialise.hpp"
 

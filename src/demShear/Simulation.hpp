@@ -28,6 +28,9 @@ struct Sample {
   double relVelByAngle[kAngleBins];
 };
 
+/// The samples past the transient strain, which the averages are over
+using SteadySamples = std::vector<const Sample*>;
+
 class Simulation {
  public:
   explicit Simulation(const RunConfig& c);
@@ -71,19 +74,18 @@ class Simulation {
   void closeCorrelationWindow();
 
   // Output (io/Results.cpp): writeResults' steps
-  using Steady = std::vector<const Sample*>;
   void writeSnapshot(const std::string& path) const;
   void writeTimeseries() const;
   /// the run's settings and size, summary.json's first keys
   nlohmann::json runDescription() const;
   /// the stresses, normal stress differences and ratios, dissipation, fabric
-  void addStressSummary(nlohmann::json& j, const Steady& steady) const;
+  void addStressSummary(nlohmann::json& j, const SteadySamples& steady) const;
   /// eq. 5's correlation length (and correlation.csv)
   void addCorrelationSummary(nlohmann::json& j) const;
   /// Section IV's second harmonics of the angular distributions
-  void addRadialSummary(nlohmann::json& j, const Steady& steady) const;
+  void addRadialSummary(nlohmann::json& j, const SteadySamples& steady) const;
   /// Fig. 4's distributions, radial.csv
-  void writeRadialCsv(const Steady& steady) const;
+  void writeRadialCsv(const SteadySamples& steady) const;
   /// the power the shear puts in, per volume, in a sample
   double powerIn(const Sample& s) const;
 

@@ -321,7 +321,24 @@ struct Options {
 
 using Run = int (*)(const NessSunLaw&, Options&);
 
-const char* const phiDiluteHelp = "the migration's phiDilute: below it its P goes to zero with phi, [0, phiC)";
+// the options more than one subcommand takes, each declared once
+void addPhiDilute(CLI::App* s, Options& o) {
+  s->add_option("--phi-dilute", o.phiDilute, "the migration's phiDilute: below it its P goes to zero with phi, [0, phiC)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+}
+CLI::Option* addPressureGradient(CLI::App* s, Options& o) {
+  return s->add_option("--G", o.G, "kinematic pressure gradient [m/s^2]")->check(CLI::PositiveNumber);
+}
+void addPressureGradients(CLI::App* s, Options& o) {
+  s->add_option("--G", o.Gs, "kinematic pressure gradients [m/s^2]")->required()->check(CLI::PositiveNumber);
+}
+void addHalfWidth(CLI::App* s, Options& o) {
+  s->add_option("--h", o.h, "channel half-width [m]")->required()->check(CLI::PositiveNumber);
+}
+void addPipeRadius(CLI::App* s, Options& o) {
+  s->add_option("--R", o.R, "pipe radius [m]")->required()->check(CLI::PositiveNumber);
+}
 
 // the material and its solid fraction, which every subcommand needs
 void addMaterial(CLI::App* s, Options& o) {
@@ -350,7 +367,7 @@ void addMigration(CLI::App* s, Options& o) {
   addComparison(s, o);
   s->add_option("--foam-phi", o.foamPhi, "OpenFOAM solid fraction (foamDictionary -value of the phi field)");
   s->add_option("--tol-phi", o.tolPhi, "fail above this relative L2 solid fraction error");
-  s->add_option("--phi-dilute", o.phiDilute, phiDiluteHelp)->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  addPhiDilute(s, o);
 }
 
 void addCylinders(CLI::App* s, Options& o) {
@@ -364,8 +381,8 @@ void addCylinders(CLI::App* s, Options& o) {
 CLI::App* addChannel(CLI::App& app, Options& o) {
   CLI::App* s = app.add_subcommand("channel", "plane Poiseuille flow, walls at y = 0 and 2h");
   addComparison(s, o);
-  s->add_option("--G", o.G, "kinematic pressure gradient [m/s^2]")->required()->check(CLI::PositiveNumber);
-  s->add_option("--h", o.h, "channel half-width [m]")->required()->check(CLI::PositiveNumber);
+  addPressureGradient(s, o)->required();
+  addHalfWidth(s, o);
   return s;
 }
 
@@ -426,8 +443,8 @@ int runTaylorCouette(const NessSunLaw& law, Options& o) {
 CLI::App* addPipe(CLI::App& app, Options& o) {
   CLI::App* s = app.add_subcommand("pipe", "pressure-driven pipe flow along x, wall at r = R (axisymmetric)");
   addComparison(s, o);
-  s->add_option("--G", o.G, "kinematic pressure gradient [m/s^2]")->required()->check(CLI::PositiveNumber);
-  s->add_option("--R", o.R, "pipe radius [m]")->required()->check(CLI::PositiveNumber);
+  addPressureGradient(s, o)->required();
+  addPipeRadius(s, o);
   s->add_option("--foam-v", o.foamV, "OpenFOAM cell volumes (foamDictionary -value of V): Q = pi R^2 <U>_V");
   s->add_option("--tol-q", o.tolQ, "fail above this relative flow-rate error");
   return s;
@@ -459,8 +476,8 @@ int runPipe(const NessSunLaw& law, Options& o) {
 CLI::App* addPipeCurve(CLI::App& app, Options& o) {
   CLI::App* s = app.add_subcommand("pipeCurve", "the pump curve: Delta p/L against Q in the pipe, one row per G");
   addMaterial(s, o);
-  s->add_option("--R", o.R, "pipe radius [m]")->required()->check(CLI::PositiveNumber);
-  s->add_option("--G", o.Gs, "kinematic pressure gradients [m/s^2]")->required()->check(CLI::PositiveNumber);
+  addPipeRadius(s, o);
+  addPressureGradients(s, o);
   s->add_option("--csv", o.curveCsv, "write G, dpdx, Q, wall shear stress, plug radius");
   return s;
 }
@@ -484,7 +501,7 @@ CLI::App* addChannelMigration(CLI::App& app, Options& o) {
   CLI::App* s = app.add_subcommand("channelMigration",
                                    "steady shear-induced migration in the channel (suspension balance model), --phi the mean");
   addMigration(s, o);
-  CLI::Option* g = s->add_option("--G", o.G, "kinematic pressure gradient [m/s^2]")->check(CLI::PositiveNumber);
+  CLI::Option* g = addPressureGradient(s, o);
   o.flowRateOption = s->add_option("--flow-rate", o.flowRate,
                                    "instead of --G: the flow rate per unit depth [m^2/s] (a developing channel's "
                                    "inflow), G found to carry it")
@@ -493,7 +510,7 @@ CLI::App* addChannelMigration(CLI::App& app, Options& o) {
   s->add_flag("--delivered", o.channelDelivered,
               "--phi is the delivered (flow-weighted) solid fraction, a developing channel's inflow; default: the "
               "mean over the gap, what a periodic channel holds");
-  s->add_option("--h", o.h, "channel half-width [m]")->required()->check(CLI::PositiveNumber);
+  addHalfWidth(s, o);
   return s;
 }
 
@@ -567,8 +584,8 @@ CLI::App* addPipeMigration(CLI::App& app, Options& o) {
   CLI::App* s = app.add_subcommand("pipeMigration",
                                    "steady shear-induced migration in the pipe (suspension balance model): the wall layer");
   addMigration(s, o);
-  s->add_option("--G", o.G, "kinematic pressure gradient [m/s^2]")->required()->check(CLI::PositiveNumber);
-  s->add_option("--R", o.R, "pipe radius [m]")->required()->check(CLI::PositiveNumber);
+  addPressureGradient(s, o)->required();
+  addPipeRadius(s, o);
   s->add_flag("--delivered", o.delivered,
               "--phi is the delivered (flow-weighted) solid fraction, as a pump delivers it; default: the area mean, "
               "what a periodic pipe holds");
@@ -598,10 +615,10 @@ CLI::App* addPipeMigrationCurve(CLI::App& app, Options& o) {
                                    "the pump curve with the developed wall layer: Delta p/L against Q at the delivered "
                                    "--phi, beside the uniform-phi curve, one row per G");
   addMaterial(s, o);
-  s->add_option("--R", o.R, "pipe radius [m]")->required()->check(CLI::PositiveNumber);
-  s->add_option("--G", o.Gs, "kinematic pressure gradients [m/s^2]")->required()->check(CLI::PositiveNumber);
+  addPipeRadius(s, o);
+  addPressureGradients(s, o);
   s->add_option("--csv", o.curveCsv, "write the rows (G, dpdx, Q, Q uniform, the uniform pressure gradient at Q, the layer)");
-  s->add_option("--phi-dilute", o.phiDilute, phiDiluteHelp)->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  addPhiDilute(s, o);
   return s;
 }
 

@@ -34,11 +34,9 @@ double sym(const Mat3& m) { return 0.5 * (m(0, 1) + m(1, 0)); }
 nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 nlohmann::json me(const MeanError& m) { return nlohmann::json{{"mean", m.mean}, {"error", num(m.error)}}; }
 
-using Steady = std::vector<const Sample*>;
-
 /// The block average of f over the steady samples
 template <class F>
-MeanError series(const Steady& steady, F f) {
+MeanError series(const SteadySamples& steady, F f) {
   std::vector<double> v;
   for (const Sample* s : steady) v.push_back(f(*s));
   return blockAverage(v);
@@ -46,7 +44,7 @@ MeanError series(const Steady& steady, F f) {
 
 /// A component of the stress by contribution, and (totalMean) its mean total
 template <class C>
-nlohmann::json byPart(const Steady& steady, C component, double* totalMean = nullptr) {
+nlohmann::json byPart(const SteadySamples& steady, C component, double* totalMean = nullptr) {
   const MeanError t = series(steady, [&](const Sample& s) { return component(s.stress.total()); });
   if (totalMean) *totalMean = t.mean;
   return nlohmann::json{{"total", me(t)},
@@ -57,7 +55,7 @@ nlohmann::json byPart(const Steady& steady, C component, double* totalMean = nul
 
 /// Section IV: the second harmonic of an angular distribution
 template <class Bins>
-nlohmann::json harmonicJson(const Steady& steady, Bins bins) {
+nlohmann::json harmonicJson(const SteadySamples& steady, Bins bins) {
   std::vector<Fourier2> f;
   for (const Sample* s : steady) f.push_back(secondHarmonic(bins(*s), kAngleBins));
   const Harmonic h = harmonicOf(f);
@@ -87,7 +85,7 @@ void Simulation::writeResults() const {
   fs::create_directories(cfg_.output);
   writeTimeseries();
   // steady state: samples past the transient
-  Steady steady;
+  SteadySamples steady;
   for (const Sample& s : samples_)
     if (s.strain >= cfg_.transientStrain) steady.push_back(&s);
   nlohmann::json j = runDescription();
@@ -144,7 +142,7 @@ nlohmann::json Simulation::runDescription() const {
   return j;
 }
 
-void Simulation::addStressSummary(nlohmann::json& j, const Steady& steady) const {
+void Simulation::addStressSummary(nlohmann::json& j, const SteadySamples& steady) const {
   const double g = cfg_.gammaDotHat, eta = cfg_.etaHat;
   auto mean = [&steady](auto f) { return series(steady, f); };
   double sT = 0.0;
@@ -253,7 +251,7 @@ void Simulation::addCorrelationSummary(nlohmann::json& j) const {
   });
 }
 
-void Simulation::addRadialSummary(nlohmann::json& j, const Steady& steady) const {
+void Simulation::addRadialSummary(nlohmann::json& j, const SteadySamples& steady) const {
   nlohmann::json radial;
   for (int d = 0; d < kRadialDefinitions; ++d) {
     radial["contact"][radialName(d)] = harmonicJson(steady, [d](const Sample& s) { return s.contactRadial[d]; });
@@ -263,7 +261,7 @@ void Simulation::addRadialSummary(nlohmann::json& j, const Steady& steady) const
   j["radial"] = radial;
 }
 
-void Simulation::writeRadialCsv(const Steady& steady) const {
+void Simulation::writeRadialCsv(const SteadySamples& steady) const {
   // Fig. 4: steady-state distributions by direction, each scaled by its
   // largest magnitude (the signed ones keep their sign)
   RadialBins cb = {}, lb = {};
