@@ -16,7 +16,8 @@
 //   suspensionProfiles pipeCurve --coeffs C --phi 0.6 --R 5e-3 --G 30 46 80 [--csv out.csv]
 //       (the pump curve: dp/dx = rho G against Q)
 //   suspensionProfiles pipeMigration --coeffs C --phi 0.5 --G 1 --R 5e-3 [--delivered]
-//       [--foam-y C --foam-u U --foam-phi PHI --csv out.csv --tol-u 0.01 --tol-phi 0.01]
+//       [--foam-y C --foam-u U --foam-phi PHI --foam-v V --csv out.csv --tol-u 0.01 --tol-phi 0.01
+//        --tol-q 0.01 --tol-delivered 1e-3]
 //       (the steady migration state of the pipe; --phi the area mean, or the
 //       delivered, flow-weighted one)
 //   suspensionProfiles pipeMigrationCurve --coeffs C --phi 0.5 --R 5e-3 --G 0.1 1 10 [--csv out.csv]
@@ -308,7 +309,7 @@ struct Options {
   double phi = 0.0;
   Comparison cmp;
   double G = 0.0, h = 0.0, Uw = 0.0, H = 0.0, Ri = 0.0, Ro = 0.0, omega = 0.0, R = 0.0;
-  double tolQ = -1.0, tolPhi = -1.0, flowRate = 0.0, lambda2 = 0.8;
+  double tolQ = -1.0, tolPhi = -1.0, tolDelivered = -1.0, flowRate = 0.0, lambda2 = 0.8;
   double phiDilute = suspension::kDefaultPhiDilute;
   bool channelDelivered = false, delivered = false;
   std::string foamV, foamPhi, curveCsv;
@@ -440,13 +441,41 @@ int runTaylorCouette(const NessSunLaw& law, Options& o) {
 
 // ---- pipe, pipeCurve -------------------------------------------------------
 
+// OpenFOAM's pipe, from its cell volumes V and velocities U: the flow rate
+// pi R^2 <U>_V (the wedge's cross-section is R^2 tan(2.5 deg), so the volume
+// average is the area average) and, given phi, the delivered solid fraction
+// <phi U>_V / <U>_V
+struct PipeThroughput {
+  double flowRate = 0.0, delivered = 0.0;
+};
+PipeThroughput pipeThroughput(const Options& o, const std::vector<double>& phi) {
+  const auto v = foamNumbers(fileText(o.foamV));
+  const auto u = foamComponent(fileText(o.cmp.foamU), 0);
+  if (v.size() != u.size()) throw std::runtime_error("--foam-v and --foam-u differ in length");
+  if (!phi.empty() && phi.size() != v.size()) throw std::runtime_error("--foam-v and --foam-phi differ in length");
+  double vu = 0.0, vt = 0.0, vpu = 0.0;
+  for (size_t i = 0; i < v.size(); ++i) {
+    vu += v[i] * u[i], vt += v[i];
+    if (!phi.empty()) vpu += v[i] * phi[i] * u[i];
+  }
+  return {M_PI * o.R * o.R * vu / vt, phi.empty() ? 0.0 : vpu / vu};
+}
+double compareFlowRate(double qFoam, double Q) {
+  const double err = std::fabs(qFoam - Q) / Q;
+  std::printf("flow rate: OpenFOAM %.6g m3/s, semi-analytic %.6g m3/s, relative error %.3e\n", qFoam, Q, err);
+  return err;
+}
+void addFlowRateCheck(CLI::App* s, Options& o) {
+  s->add_option("--foam-v", o.foamV, "OpenFOAM cell volumes (foamDictionary -value of V): Q = pi R^2 <U>_V");
+  s->add_option("--tol-q", o.tolQ, "fail above this relative flow-rate error");
+}
+
 CLI::App* addPipe(CLI::App& app, Options& o) {
   CLI::App* s = app.add_subcommand("pipe", "pressure-driven pipe flow along x, wall at r = R (axisymmetric)");
   addComparison(s, o);
   addPressureGradient(s, o)->required();
   addPipeRadius(s, o);
-  s->add_option("--foam-v", o.foamV, "OpenFOAM cell volumes (foamDictionary -value of V): Q = pi R^2 <U>_V");
-  s->add_option("--tol-q", o.tolQ, "fail above this relative flow-rate error");
+  addFlowRateCheck(s, o);
   return s;
 }
 
@@ -460,16 +489,9 @@ int runPipe(const NessSunLaw& law, Options& o) {
   describe(law, o.phi, p.shearRateAt(R), "at the wall");
   o.cmp.axial = true;
   int status = compare(o.cmp, [&](double r) { return p.velocity(r); }, p.wallShearStress(), law.material().rho, "r", 0);
-  if (!o.foamV.empty() && !o.cmp.foamU.empty()) {
-    const auto v = foamNumbers(fileText(o.foamV));
-    const auto u = foamComponent(fileText(o.cmp.foamU), 0);
-    if (v.size() != u.size()) throw std::runtime_error("--foam-v and --foam-u differ in length");
-    double vu = 0.0, vt = 0.0;
-    for (size_t i = 0; i < v.size(); ++i) vu += v[i] * u[i], vt += v[i];
-    const double qFoam = M_PI * R * R * vu / vt, err = std::fabs(qFoam - Q) / Q;
-    std::printf("flow rate: OpenFOAM %.6g m3/s, semi-analytic %.6g m3/s, relative error %.3e\n", qFoam, Q, err);
-    if (!withinTolerance("flow rate", err, o.tolQ) && status == 0) status = 1;
-  }
+  if (!o.foamV.empty() && !o.cmp.foamU.empty() &&
+      !withinTolerance("flow rate", compareFlowRate(pipeThroughput(o, {}).flowRate, Q), o.tolQ) && status == 0)
+    status = 1;
   return status;
 }
 
@@ -589,6 +611,9 @@ CLI::App* addPipeMigration(CLI::App& app, Options& o) {
   s->add_flag("--delivered", o.delivered,
               "--phi is the delivered (flow-weighted) solid fraction, as a pump delivers it; default: the area mean, "
               "what a periodic pipe holds");
+  addFlowRateCheck(s, o);
+  s->add_option("--tol-delivered", o.tolDelivered,
+                "fail where OpenFOAM's delivered phi <phi U>_V/<U>_V is further than this from the semi-analytic one");
   return s;
 }
 
@@ -596,7 +621,7 @@ int runPipeMigration(const NessSunLaw& law, Options& o) {
   using Mean = PipeMigrationProfile::Mean;
   const double phi = o.phi, R = o.R;
   const PipeMigrationProfile p(law, phi, o.G, R, o.delivered ? Mean::Delivered : Mean::Area, o.phiDilute);
-  std::printf("pipeMigration: %s phi %.4g (area mean %.5f, delivered %.5f), dp/dx %.6g Pa/m, flow rate %.6g m3/s, "
+  std::printf("pipeMigration: %s phi %.4g (area mean %.7f, delivered %.7f), dp/dx %.6g Pa/m, flow rate %.6g m3/s, "
               "plug radius %.4g m (%.1f%% of R)\n",
               o.delivered ? "delivered" : "mean", phi, p.areaMeanSolidFraction(), p.deliveredSolidFraction(),
               p.pressureGradient(), p.flowRate(), p.plugRadius(), 100.0 * p.plugRadius() / R);
@@ -606,8 +631,17 @@ int runPipeMigration(const NessSunLaw& law, Options& o) {
               wallLayer(p, phi, R));
   describe(law, p.solidFraction(R), p.shearRateAt(R), "at the wall");
   o.cmp.axial = true;
-  return compareMigration(o.cmp, o.foamPhi, o.tolPhi, "r", [&](double r) { return p.solidFraction(r); },
-                          [&](double r) { return p.velocity(r); });
+  int status = compareMigration(o.cmp, o.foamPhi, o.tolPhi, "r", [&](double r) { return p.solidFraction(r); },
+                                [&](double r) { return p.velocity(r); });
+  if (o.foamV.empty() || o.cmp.foamU.empty() || o.foamPhi.empty()) return status;
+  // what the pump sees: the flow rate and the solid fraction delivered
+  const PipeThroughput foam = pipeThroughput(o, foamNumbers(fileText(o.foamPhi)));
+  const bool okQ = withinTolerance("flow rate", compareFlowRate(foam.flowRate, p.flowRate()), o.tolQ);
+  const double errDelivered = std::fabs(foam.delivered - p.deliveredSolidFraction());
+  std::printf("delivered phi: OpenFOAM %.6f, semi-analytic %.6f, difference %.3e\n", foam.delivered,
+              p.deliveredSolidFraction(), errDelivered);
+  const bool okDelivered = withinTolerance("delivered phi", errDelivered, o.tolDelivered);
+  return okQ && okDelivered ? status : std::max(status, 1);
 }
 
 CLI::App* addPipeMigrationCurve(CLI::App& app, Options& o) {

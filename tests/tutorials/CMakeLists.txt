@@ -103,6 +103,10 @@ add_test(NAME tutorials.TaylorCouetteMigration.calibrated COMMAND ${run} TaylorC
 # plug at phiC (40 cells, 3000 iterations of 2 s: measured phi 1.9e-3, U
 # 1.1e-3 at mean 0.45; tutorials/pipeMigration's table)
 add_test(NAME tutorials.pipeMigration.phi45 COMMAND ${run} pipeMigration phi45 -cells 40 -iterations 3000 -tol-phi 3e-3 -tol-u 3e-3 -tol-mass 1e-10)
+# The pump curve's point with the developed layer: the pipe holds the area
+# mean that delivers phi 0.45 at 10 Pa/m (0.41325), and OpenFOAM's flow rate
+# and delivered phi are the curve's (measured 3.3e-5 and 2.4e-5)
+add_test(NAME tutorials.pipeMigration.delivered45 COMMAND ${run} pipeMigration delivered45 -cells 40 -iterations 3000 -tol-phi 3e-3 -tol-u 3e-3 -tol-q 1e-3 -tol-delivered 5e-4 -tol-mass 1e-10)
 
 # The law fitted to a rheometer's flow curves (Boyer et al.'s law evaluated),
 # verified within the form's 17.5%
