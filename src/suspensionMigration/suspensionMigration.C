@@ -308,6 +308,7 @@ Foam::functionObjects::suspensionMigration::suspensionMigration
     writeFields_(false),
     nCorrectors_(20),
     tolerance_(1e-9),
+    linearRelTol_(-1),
     maxDeltaPhi_(0.02),
     deltaT_(0),
     phiDilute_(suspension::kDefaultPhiDilute),
@@ -343,7 +344,7 @@ bool Foam::functionObjects::suspensionMigration::read(const dictionary& dict)
     ({
         "phiField", "lambda2", "lambda3", "hindrance", "hindranceExponent",
         "phiMax", "writeFields", "nCorrectors", "tolerance", "maxDeltaPhi",
-        "deltaT", "phiDilute"
+        "deltaT", "phiDilute", "linearRelTol"
     });
     static const wordList common
     ({
@@ -372,6 +373,14 @@ bool Foam::functionObjects::suspensionMigration::read(const dictionary& dict)
         readBounded(dict, "nCorrectors", 20, 1, VGREAT, false, false)
     );
     tolerance_ = readBounded(dict, "tolerance", 1e-9, 0, 1, true, false);
+    // (default: 1e-4 with a steady solver, simpleFoam's pseudo-time, in
+    // which only the steady state counts; 0, exact solves, in physical time:
+    // in pimpleFoam's stalling plug of tutorials/channelMigration (80
+    // cells, mean 0.55, 2 s steps) 1e-4 took the run elsewhere, phi 6.4e-3
+    // from the steady state after 4000 steps against 1.2e-3)
+    linearRelTol_ = dict.found("linearRelTol")
+      ? readBounded(dict, "linearRelTol", 1e-4, 0, 0.1, false, false)
+      : -1;
     maxDeltaPhi_ = readBounded(dict, "maxDeltaPhi", 0.02, 0, 1, true, false);
     deltaT_ = readBounded(dict, "deltaT", 0, 0, VGREAT, false, false);
     phiDilute_ = readBounded
@@ -450,7 +459,10 @@ bool Foam::functionObjects::suspensionMigration::read(const dictionary& dict)
             << q.lambdaPhiMin << ", " << q.lambdaPhiMax << "]";
     }
     Info<< " (from " << ratiosSource_.c_str() << "), hindrance " << h << " (n " << hindranceExponent_ << ")"
-        << ", phiMax " << phiMax_ << ", phiDilute " << phiDilute_ << endl;
+        << ", phiMax " << phiMax_ << ", phiDilute " << phiDilute_
+        << ", linearRelTol " << newtonRelTol()
+        << (linearRelTol_ >= 0 ? "" : " (the default for this ddt scheme)")
+        << endl;
     return true;
 }
 
@@ -467,6 +479,21 @@ Foam::IOobject Foam::functionObjects::suspensionMigration::scratch
         n, time_.timeName(), mesh_, IOobject::NO_READ, IOobject::NO_WRITE,
         false
     );
+}
+
+
+Foam::scalar Foam::functionObjects::suspensionMigration::newtonRelTol() const
+{
+    if (linearRelTol_ >= 0)
+    {
+        return linearRelTol_;
+    }
+    // not given: 1e-4 in simpleFoam's pseudo-time (the case's default ddt
+    // scheme steadyState), exact solves in physical time
+    ITstream& ddt = mesh_.ddtScheme("default");
+    const bool steady = ddt.size() > 0 && ddt[0].isWord()
+        && ddt[0].wordToken() == "steadyState";
+    return steady ? 1e-4 : 0;
 }
 
 
@@ -888,6 +915,95 @@ Foam::scalar Foam::functionObjects::suspensionMigration::limitedValue
 }
 
 
+Foam::tmp<Foam::fvScalarMatrix>
+Foam::functionObjects::suspensionMigration::newtonSystem
+(
+    const Frame& fr,
+    const Iterate& it,
+    const dimensionedScalar& rDeltaT,
+    const volScalarField& alphaK,
+    const volScalarField& alpha0,
+    volScalarField& dAlpha,
+    const fv::convectionScheme<scalar>& upwind
+) const
+{
+    // the residual of implicit Euler at alphaK, and its Jacobian (the
+    // convection's upwind, the normal flux's exact at fixed rate)
+    const word divScheme("div(phi," + phiFieldName_ + ")");
+    tmp<fvScalarMatrix> teqn
+    (
+        new fvScalarMatrix
+        (
+            fvm::Sp(rDeltaT, dAlpha)
+          + upwind.fvmDiv(fr.F, dAlpha)
+          - pressureJacobian(it, dAlpha)
+         ==
+          - rDeltaT*(alphaK - alpha0)
+          - fvc::div(fr.F, alphaK, divScheme)
+          - fvc::div(it.J)
+        )
+    );
+    fvScalarMatrix& eqn = teqn.ref();
+    // The change of a boundary value is the linear part of alpha's
+    // condition on it (fixedValue: none, zeroGradient: the cell's,
+    // inletOutlet and mixed: the cell's times 1 - valueFraction): dAlpha
+    // carries alpha's conditions, whose constant parts (an inlet's phi)
+    // the residual holds already, so they are taken out of the
+    // Jacobian; else each iteration would add an inflow of solid once
+    // more. Coupled patches keep their neighbours.
+    forAll(mesh_.boundary(), patchi)
+    {
+        if (!mesh_.boundary()[patchi].coupled())
+        {
+            eqn.boundaryCoeffs()[patchi] = Zero;
+        }
+    }
+    return teqn;
+}
+
+
+Foam::label Foam::functionObjects::suspensionMigration::takeIterate
+(
+    const Frame& fr,
+    const Iterate& it,
+    const volScalarField& alphaK,
+    const volScalarField& dAlpha,
+    const bool last,
+    volScalarField& alpha
+) const
+{
+    // alphaK + dAlpha: an intermediate iterate limited cell by cell, the
+    // last as solved (clear cells within the tolerance below zero set to
+    // zero); returns how many were
+    scalarField& aI = alpha.primitiveFieldRef();
+    label pLimited = 0;
+    label roundedOff = 0;
+    forAll(aI, celli)
+    {
+        const scalar old = alphaK[celli];
+        scalar v = old + dAlpha[celli];
+        if (!last)
+        {
+            bool limited = false;
+            v = limitedValue(fr, it, celli, old, v, limited);
+            pLimited += limited;
+        }
+        else if (v < 0 && v >= -tolerance_)
+        {
+            v = 0;
+            ++roundedOff;
+        }
+        aI[celli] = v;
+    }
+    if (debug)
+    {
+        Info<< "    cells whose step the law's P limited: "
+            << returnReduce(pLimited, sumOp<label>()) << endl;
+    }
+    return roundedOff;
+}
+
+
 Foam::scalar Foam::functionObjects::suspensionMigration::eulerStep
 (
     const Frame& fr,
@@ -911,12 +1027,41 @@ Foam::scalar Foam::functionObjects::suspensionMigration::eulerStep
     // zero: by the linear solver's round-off, or by what Newton has not
     // converged (below tolerance; with tolerance 1e-9, -1e-12 where a front
     // fills a clear channel). Within the tolerance it is zero.
-    const word divScheme("div(phi," + phiFieldName_ + ")");
     const dimensionedScalar rDeltaT("rDeltaT", dimless/dimTime, 1.0/dt);
     const volScalarField alpha0("alpha0", alpha);
+    // fvSolution's solver and tolerance, each solve ending at linearRelTol
+    // of its initial residual (inexact Newton): the next iteration's
+    // residual is the nonlinear one, so what a solve leaves of the step, and
+    // of the solid balance, the next one takes up. The last iterate's solve
+    // decides the balance: it ends at 1e-16/tolerance of its initial
+    // residual and, where its residual still leaves more than round-off of
+    // the balance (a stiff migration's residual is far above V/dt times the
+    // step), at fvSolution's tolerance. A solve is the last's where Newton's own
+    // rate (this change over the last) predicts that the next change is
+    // below tolerance; where an inexact solve converged, one more follows.
+    // (Every solve at 1e-4: the pipe tutorial's solid drifted 6e-10 in
+    // 3000 calls, 1e-13 with exact ones.) Where convection dominates
+    // (Courant numbers of hundreds in a pseudo-time step) a step's error is
+    // far above linearRelTol times the step: 1e-4 keeps the iterations of
+    // exact solves (the 3D box of tests/suspensionMigration/runBenchmark:
+    // 4.2 per call against 4.0, 11 linear iterations each against 42), 1e-3
+    // does not (5.8). linearRelTol 0: every solve to fvSolution's tolerance.
+    const scalar relTol = newtonRelTol();
+    dictionary inexactControls(mesh_.solverDict(phiFieldName_));
+    dictionary exactControls(inexactControls);
+    dictionary strictControls(inexactControls);
+    inexactControls.set("relTol", relTol);
+    strictControls.set("relTol", 0);
+    exactControls.set
+    (
+        "relTol",
+        tolerance_ > 0 ? min(relTol, 1e-16/tolerance_) : scalar(0)
+    );
+    bool exact = relTol <= 0;
+    scalar lastChange = -1;
     iter = 0;
     scalar change = GREAT;
-    while (iter < nCorrectors_)
+    for (;;)
     {
         ++iter;
         migrationFluxes(fr, alpha, it);
@@ -926,31 +1071,27 @@ Foam::scalar Foam::functionObjects::suspensionMigration::eulerStep
 
         fvScalarMatrix eqn
         (
-            fvm::Sp(rDeltaT, dAlpha)
-          + upwind.fvmDiv(fr.F, dAlpha)
-          - pressureJacobian(it, dAlpha)
-         ==
-          - rDeltaT*(alphaK - alpha0)
-          - fvc::div(fr.F, alphaK, divScheme)
-          - fvc::div(it.J)
+            newtonSystem(fr, it, rDeltaT, alphaK, alpha0, dAlpha, upwind)
         );
-        // The change of a boundary value is the linear part of alpha's
-        // condition on it (fixedValue: none, zeroGradient: the cell's,
-        // inletOutlet and mixed: the cell's times 1 - valueFraction): dAlpha
-        // carries alpha's conditions, whose constant parts (an inlet's phi)
-        // the residual holds already, so they are taken out of the
-        // Jacobian; else each iteration would add an inflow of solid once
-        // more. Coupled patches keep their neighbours.
-        forAll(mesh_.boundary(), patchi)
+        // (the nCorrectors-th solve is exact too: an unconverged step's last
+        // iterate is kept where the substeps run out)
+        const bool finalIteration = iter >= nCorrectors_;
+        exact = exact || finalIteration;
+        eqn.solve(exact ? exactControls : inexactControls);
+        change = gMax(mag(dAlpha.primitiveField())());
+        if (exact && relTol > 0 && (change <= tolerance_ || finalIteration))
         {
-            if (!mesh_.boundary()[patchi].coupled())
+            // the last solve: where what it leaves of the solid balance
+            // (its residual's sum times dt, a volume) is above 1e-17 of
+            // the mesh's volume, solved on to fvSolution's tolerance
+            const scalar imbalance =
+                mag(gSum(eqn.residual()()))/rDeltaT.value();
+            if (imbalance > 1e-17*gSum(mesh_.V().field()))
             {
-                eqn.boundaryCoeffs()[patchi] = Zero;
+                eqn.solve(strictControls);
+                change = gMax(mag(dAlpha.primitiveField())());
             }
         }
-        eqn.solve(mesh_.solverDict(phiFieldName_));
-
-        change = gMax(mag(dAlpha.primitiveField())());
         if (debug)
         {
             // where the largest change is (DebugSwitches
@@ -965,32 +1106,20 @@ Foam::scalar Foam::functionObjects::suspensionMigration::eulerStep
                 << alphaK[worst] << ", P " << it.P[worst] << ", dP/dphi "
                 << it.dPdPhi[worst] << ")" << endl;
         }
-        scalarField& aI = alpha.primitiveFieldRef();
-        const bool last = change <= tolerance_ || iter == nCorrectors_;
-        label pLimited = 0;
-        roundedOff = 0;
-        forAll(aI, celli)
+        bool converged = change <= tolerance_, finishExactly = false;
+        if (!exact)
         {
-            const scalar old = alphaK[celli];
-            scalar v = old + dAlpha[celli];
-            if (!last)
-            {
-                bool limited = false;
-                v = limitedValue(fr, it, celli, old, v, limited);
-                pLimited += limited;
-            }
-            else if (v < 0 && v >= -tolerance_)
-            {
-                v = 0;
-                ++roundedOff;
-            }
-            aI[celli] = v;
+            // converged on an inexact solve: one exact iteration more (also
+            // after the nCorrectors-th)
+            finishExactly = converged;
+            exact = converged
+             || (lastChange > 0 && sqr(change)/lastChange <= tolerance_);
+            converged = false;
         }
-        if (debug)
-        {
-            Info<< "    cells whose step the law's P limited: "
-                << returnReduce(pLimited, sumOp<label>()) << endl;
-        }
+        lastChange = change;
+        const bool last =
+            converged || (iter >= nCorrectors_ && !finishExactly);
+        roundedOff = takeIterate(fr, it, alphaK, dAlpha, last, alpha);
         alpha.correctBoundaryConditions();
         if (last)
         {
@@ -1141,7 +1270,9 @@ bool Foam::functionObjects::suspensionMigration::execute()
 
     report(alpha, r);
 
-    if (writeFields_)
+    // the output fields, where they are written (they cost about a tenth
+    // of a call: a reconstruction of the flux)
+    if (writeFields_ && time_.writeTime())
     {
         particleStress_.ref() = -it.P*it.A;
         particleFlux_.ref() = fvc::reconstruct(it.J);

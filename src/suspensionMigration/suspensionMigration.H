@@ -90,6 +90,8 @@ Usage
             // deltaT       0;      // [s] per call; 0: the solver's (set it
             //                      // for simpleFoam)
             // nCorrectors 20; tolerance 1e-9; maxDeltaPhi 0.02;  // Newton
+            // linearRelTol 1e-4;   // Newton solves' relTol (0: exact;
+            //                      // default 1e-4 with ddt steadyState, else 0)
             // phiDilute    0.25;   // P -> 0 with phi below it (0: the law's)
         }
     }
@@ -112,6 +114,7 @@ Usage
         deltaT      | migration time per call [s], 0: the solver's     | 0
         nCorrectors | Newton iterations per call, >= 1                 | 20
         tolerance   | Newton stops when max |dAlpha| is below it       | 1e-9
+        linearRelTol | relTol of each Newton iteration's linear solve (inexact Newton; the last to 1e-16/tolerance), [0, 0.1]; 0: every solve to fvSolution's tolerance | 1e-4 with ddt steadyState (simpleFoam), else 0
         maxDeltaPhi | largest change of an intermediate iterate        | 0.02
         phiDilute   | below it P goes to zero with phi, [0, phiC)      | 0.25
     \endtable
@@ -173,6 +176,12 @@ class suspensionMigration
         bool writeFields_;
         label nCorrectors_;
         scalar tolerance_;
+        //- relTol of the Newton iterations' linear solves but the last (-1:
+        //  not given: 1e-4 with a steady solver, else 0)
+        //  (inexact Newton: the next residual is the nonlinear one; the
+        //  last solve, which decides the solid balance, goes to
+        //  1e-16/tolerance; eulerStep)
+        scalar linearRelTol_;
         scalar maxDeltaPhi_;
         //- Migration time per call [s] (0: the solver's deltaT); for a
         //  steady solver (simpleFoam), whose iterations are not time
@@ -312,6 +321,35 @@ class suspensionMigration
             const scalar old,
             scalar v,
             bool& pLimited
+        ) const;
+
+        //- The Newton solves' relTol: linearRelTol, or where not given 1e-4
+        //- with a steady solver (ddt default steadyState), else 0
+        scalar newtonRelTol() const;
+
+        //- A Newton iteration's system for the change dAlpha at alphaK
+        //- (alpha0: the step's start)
+        tmp<fvScalarMatrix> newtonSystem
+        (
+            const Frame& fr,
+            const Iterate& it,
+            const dimensionedScalar& rDeltaT,
+            const volScalarField& alphaK,
+            const volScalarField& alpha0,
+            volScalarField& dAlpha,
+            const fv::convectionScheme<scalar>& upwind
+        ) const;
+
+        //- alpha = alphaK + dAlpha, limited where not last; returns the
+        //- clear cells set to zero
+        label takeIterate
+        (
+            const Frame& fr,
+            const Iterate& it,
+            const volScalarField& alphaK,
+            const volScalarField& dAlpha,
+            const bool last,
+            volScalarField& alpha
         ) const;
 
         //- One implicit Euler step of dt by Newton iterations; returns the

@@ -13,6 +13,7 @@ bad_migration(ratiosNegativeAtLowPhi "lambda3 is -1.84 at phi = 0 .*must stay in
 bad_migration(lambda3Zero "Entry 'lambda3' = 0 .*out of range" lambda3=0)
 bad_migration(negativeExponent "Entry 'hindranceExponent' = -1 .*out of range" hindranceExponent=-1)
 bad_migration(unknownHindrance "Unknown hindrance Stokes in" hindrance=Stokes)
+bad_migration(linearRelTolAboveRange "Entry 'linearRelTol' = 0.5 .*out of range" linearRelTol=0.5)
 bad_migration(unknownKeyword "Unknown keyword 'lambda22' .*Allowed for suspensionMigration" lambda22=0.8)
 bad_migration(phiMaxBelowThePhi "phiMax 0.5 .* is not above the solid fraction alpha.particles = 0.55" phi:0.55 phiMax=0.5)
 bad_migration(notNessSun "This case has transportModel KriegerDougherty" transport:KriegerDougherty)
