@@ -13,7 +13,7 @@ target_include_directories(demShearTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(demShearTests PRIVATE SVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(demShearTests PRIVATE demShearCore GTest::gtest_main)
 # ctest runs tests side by side: one OpenMP thread each unless a test sets more
-gtest_discover_tests(demShearTests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
+gtest_discover_tests(demShearTests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1 LABELS quick)
 
 # Bad input: a clear message and a non-zero exit
 set(ds $<TARGET_FILE:demShear>)
@@ -109,3 +109,5 @@ add_test(NAME demShear.bench.runs
 # bench/lammpsCompare (bench/README.md's LAMMPS figures) in a short form
 add_test(NAME bench.lammpsCompare.runs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkLammpsCompare)
 set_tests_properties(bench.lammpsCompare.runs PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+labelQuickTests()

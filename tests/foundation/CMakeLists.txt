@@ -2,3 +2,5 @@
 foreach(c foundation noApt notRoot userEnv)
   add_test(NAME foundation.prepare.${c} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkPrepare ${c})
 endforeach()
+
+labelQuickTests()

@@ -13,3 +13,5 @@ bad_plug_relaxation(nuRelaxMaxWord "Entry 'nuRelaxMax' .* is not allowed: fast$"
 # simpleFoam reads SIMPLE only: a PIMPLE dictionary without SIMPLEC beside it
 # (a case for both solvers, as tutorials/channelMigration) is not refused
 add_test(NAME openfoam.plugRelaxation.pimpleDictionaryIgnoredBySimpleFoam COMMAND ${check} --expect-pass pimple:no)
+
+labelQuickTests()

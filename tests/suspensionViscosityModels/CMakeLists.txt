@@ -143,3 +143,5 @@ add_test(NAME openfoam.badInput.emptySolidFractionFile
 add_test(NAME bench.viscosityModels.runs
          COMMAND sh -c "out=$($0 16) && echo \"$out\" && echo \"$out\" | grep -q 'NessSun law alone' && echo \"$out\" | grep -q 'x CrossPowerLaw'"
                  ${CMAKE_CURRENT_SOURCE_DIR}/runBenchmark)
+
+labelQuickTests()

@@ -141,3 +141,5 @@ bad_option(lambdasUnknown "-lambdas measured: allowed constant or calibrated" Ta
 bad_option(lambda2WithCalibrated "-lambda2 and -lambdas calibrated: .*give one of them" TaylorCouetteMigration -lambdas calibrated -lambda2 0.8)
 bad_option(refineZero "-refine 0: allowed a number > 0" slumpFlow -refine 0)
 bad_option(verifyToleranceWord "-tol fast: allowed a number > 0 or auto" demShear -tol fast)
+
+labelQuickTests()
