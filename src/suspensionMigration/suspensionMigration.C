@@ -1043,7 +1043,7 @@ Foam::scalar Foam::functionObjects::suspensionMigration::eulerStep
     // 3000 calls, 1e-13 with exact ones.) Where convection dominates
     // (Courant numbers of hundreds in a pseudo-time step) a step's error is
     // far above linearRelTol times the step: 1e-4 keeps the iterations of
-    // exact solves (the 3D box of tests/suspensionMigration/runBenchmark:
+    // exact solves (the 3D box of bench/migration:
     // 4.2 per call against 4.0, 11 linear iterations each against 42), 1e-3
     // does not (5.8). linearRelTol 0: every solve to fvSolution's tolerance.
     const scalar relTol = newtonRelTol();

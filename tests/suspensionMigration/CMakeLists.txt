@@ -72,6 +72,6 @@ endif()
 # and prints both cases' ratios
 add_test(NAME bench.migration.runs
          COMMAND sh -c "out=$($0 8 simpleFoam) && echo \"$out\" && echo \"$out\" | grep -q '^channel1D  simpleFoam.*of the flow solve' && echo \"$out\" | grep -q '^box3D      simpleFoam.*of the flow solve'"
-                 ${CMAKE_CURRENT_SOURCE_DIR}/runBenchmark)
+                 ${PROJECT_SOURCE_DIR}/bench/migration)
 
 labelQuickTests()

@@ -142,6 +142,6 @@ add_test(NAME openfoam.badInput.emptySolidFractionFile
 # a tiny form (a 16^3 box): it runs and prints NessSun against CrossPowerLaw
 add_test(NAME bench.viscosityModels.runs
          COMMAND sh -c "out=$($0 16) && echo \"$out\" && echo \"$out\" | grep -q 'NessSun law alone' && echo \"$out\" | grep -q 'x CrossPowerLaw'"
-                 ${CMAKE_CURRENT_SOURCE_DIR}/runBenchmark)
+                 ${PROJECT_SOURCE_DIR}/bench/viscosityModels)
 
 labelQuickTests()
