@@ -234,6 +234,65 @@ void Foam::functionObjects::suspensionMigration::checkCase() const
             << " migration's particle pressure goes to zero with phi)" << nl
             << exit(FatalIOError);
     }
+    checkPlugRelaxation();
+}
+
+
+void Foam::functionObjects::suspensionMigration::checkPlugRelaxation() const
+{
+    // simpleFoam's pseudo-time with U relaxed: where the viscosity is capped
+    // (a plug) the relaxation gives the plug a pseudo-inertia of about
+    // nuMax/Delta^2 and its velocity crawls, so the migration's steady state
+    // depends on the mesh and the factor (issue 35's channel: U 33-87% off
+    // after 8000 iterations at 0.9). The plugRelaxation fvOption takes that
+    // back; without it, say so.
+    if (!steadySolver() || !mesh_.relaxEquation("U"))
+    {
+        return;
+    }
+    const scalar factor = mesh_.equationRelaxationFactor("U");
+    if (factor >= 1 - 1e-3)
+    {
+        return;
+    }
+    for (const word& dir : {time_.system(), time_.constant()})
+    {
+        IOobject io
+        (
+            "fvOptions", dir, mesh_, IOobject::MUST_READ, IOobject::NO_WRITE,
+            false
+        );
+        if (!io.typeHeaderOk<IOdictionary>(true))
+        {
+            continue;
+        }
+        const IOdictionary options(io);
+        for (const entry& e : options)
+        {
+            if
+            (
+                e.isDict()
+             && e.dict().getOrDefault<word>("type", word::null)
+             == "plugRelaxation"
+             && e.dict().getOrDefault<Switch>("active", true)
+            )
+            {
+                return;
+            }
+        }
+    }
+    WarningInFunction
+        << type() << " " << name() << ": the steady solver's U equation is"
+        << " relaxed by " << factor << " (relaxationFactors in "
+        << mesh_.solutionDict().name() << ") and no plugRelaxation fvOption"
+        << " is active (system/fvOptions, constant/fvOptions): where the"
+        << " viscosity is capped at nuMax (a plug) the relaxation adds a"
+        << " pseudo-inertia of about nuMax/Delta^2, the plug's velocity then"
+        << " takes far more iterations to settle than the migration, and the"
+        << " state reached depends on the mesh and on the factor." << nl
+        << "    Add the plugRelaxation fvOption (libplugRelaxation.so,"
+        << " src/plugRelaxation/README.md; it needs SIMPLEC, consistent yes)"
+        << " or relax U by 0.99999" << endl;
 }
 
 
@@ -488,12 +547,18 @@ Foam::scalar Foam::functionObjects::suspensionMigration::newtonRelTol() const
     {
         return linearRelTol_;
     }
-    // not given: 1e-4 in simpleFoam's pseudo-time (the case's default ddt
-    // scheme steadyState), exact solves in physical time
+    // not given: 1e-4 in simpleFoam's pseudo-time, exact solves in
+    // physical time
+    return steadySolver() ? 1e-4 : 0;
+}
+
+
+bool Foam::functionObjects::suspensionMigration::steadySolver() const
+{
+    // simpleFoam's pseudo-time: the case's default ddt scheme is steadyState
     ITstream& ddt = mesh_.ddtScheme("default");
-    const bool steady = ddt.size() > 0 && ddt[0].isWord()
+    return ddt.size() > 0 && ddt[0].isWord()
         && ddt[0].wordToken() == "steadyState";
-    return steady ? 1e-4 : 0;
 }
 
 

@@ -323,6 +323,13 @@ class suspensionMigration
             bool& pLimited
         ) const;
 
+        //- Whether the flow solver is steady (ddt default steadyState)
+        bool steadySolver() const;
+
+        //- At start-up: warn where a steady solver relaxes U without the
+        //- plugRelaxation fvOption (the plug then crawls)
+        void checkPlugRelaxation() const;
+
         //- The Newton solves' relTol: linearRelTol, or where not given 1e-4
         //- with a steady solver (ddt default steadyState), else 0
         scalar newtonRelTol() const;

@@ -26,6 +26,15 @@ bad_migration(earlyNoSolver "alpha.particles" noSolver timeStart=100000)
 bad_migration(secondMigration "which function object migration moves already" second timeStart=100000)
 
 
+# a steady solver relaxing U without the plugRelaxation fvOption: the plug
+# crawls and the steady state depends on the mesh and the factor; said at
+# start-up (the tutorials' recipe, U 0.9 with the option, or 0.99999
+# without it, says nothing)
+set(plugWarning "U equation is relaxed by 0.9 .*no plugRelaxation fvOption is active")
+add_test(NAME openfoam.migration.warnsWithoutPlugRelaxation COMMAND ${check} --expect-log ${plugWarning} noPlugRelaxation)
+add_test(NAME openfoam.migration.quietWithPlugRelaxation COMMAND ${check} --expect-no-log "no plugRelaxation fvOption")
+add_test(NAME openfoam.migration.quietUnrelaxed COMMAND ${check} --expect-no-log "no plugRelaxation fvOption" noPlugRelaxation relaxU:0.99999)
+
 # restarts continue exactly: phi written after each time's call (the last
 # call included) and the viscosity following it at once; a run stopped at 200
 # and continued ends where the uninterrupted run ends, to the written digits
