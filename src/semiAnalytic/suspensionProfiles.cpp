@@ -460,10 +460,12 @@ PipeThroughput pipeThroughput(const Options& o, const std::vector<double>& phi) 
   }
   return {M_PI * o.R * o.R * vu / vt, phi.empty() ? 0.0 : vpu / vu};
 }
-double compareFlowRate(double qFoam, double Q) {
+/// prints OpenFOAM's flow rate against the semi-analytic Q; false where its
+/// relative error is above tol (tol < 0: no check)
+bool flowRateWithin(double qFoam, double Q, double tol) {
   const double err = std::fabs(qFoam - Q) / Q;
   std::printf("flow rate: OpenFOAM %.6g m3/s, semi-analytic %.6g m3/s, relative error %.3e\n", qFoam, Q, err);
-  return err;
+  return withinTolerance("flow rate", err, tol);
 }
 void addFlowRateCheck(CLI::App* s, Options& o) {
   s->add_option("--foam-v", o.foamV, "OpenFOAM cell volumes (foamDictionary -value of V): Q = pi R^2 <U>_V");
@@ -490,7 +492,7 @@ int runPipe(const NessSunLaw& law, Options& o) {
   o.cmp.axial = true;
   int status = compare(o.cmp, [&](double r) { return p.velocity(r); }, p.wallShearStress(), law.material().rho, "r", 0);
   if (!o.foamV.empty() && !o.cmp.foamU.empty() &&
-      !withinTolerance("flow rate", compareFlowRate(pipeThroughput(o, {}).flowRate, Q), o.tolQ) && status == 0)
+      !flowRateWithin(pipeThroughput(o, {}).flowRate, Q, o.tolQ) && status == 0)
     status = 1;
   return status;
 }
@@ -636,7 +638,7 @@ int runPipeMigration(const NessSunLaw& law, Options& o) {
   if (o.foamV.empty() || o.cmp.foamU.empty() || o.foamPhi.empty()) return status;
   // what the pump sees: the flow rate and the solid fraction delivered
   const PipeThroughput foam = pipeThroughput(o, foamNumbers(fileText(o.foamPhi)));
-  const bool okQ = withinTolerance("flow rate", compareFlowRate(foam.flowRate, p.flowRate()), o.tolQ);
+  const bool okQ = flowRateWithin(foam.flowRate, p.flowRate(), o.tolQ);
   const double errDelivered = std::fabs(foam.delivered - p.deliveredSolidFraction());
   std::printf("delivered phi: OpenFOAM %.6f, semi-analytic %.6f, difference %.3e\n", foam.delivered,
               p.deliveredSolidFraction(), errDelivered);

@@ -1126,7 +1126,7 @@ Foam::scalar Foam::functionObjects::suspensionMigration::eulerStep
     scalar lastChange = -1;
     iter = 0;
     scalar change = GREAT;
-    for (;;)
+    while (iter < nCorrectors_)
     {
         ++iter;
         migrationFluxes(fr, alpha, it);
@@ -1171,19 +1171,17 @@ Foam::scalar Foam::functionObjects::suspensionMigration::eulerStep
                 << alphaK[worst] << ", P " << it.P[worst] << ", dP/dphi "
                 << it.dPdPhi[worst] << ")" << endl;
         }
-        bool converged = change <= tolerance_, finishExactly = false;
+        bool converged = change <= tolerance_;
         if (!exact)
         {
-            // converged on an inexact solve: one exact iteration more (also
-            // after the nCorrectors-th)
-            finishExactly = converged;
+            // converged on an inexact solve: one exact iteration more (at
+            // the latest the nCorrectors-th, which is exact)
             exact = converged
              || (lastChange > 0 && sqr(change)/lastChange <= tolerance_);
             converged = false;
         }
         lastChange = change;
-        const bool last =
-            converged || (iter >= nCorrectors_ && !finishExactly);
+        const bool last = converged || finalIteration;
         roundedOff = takeIterate(fr, it, alphaK, dAlpha, last, alpha);
         alpha.correctBoundaryConditions();
         if (last)
